@@ -87,6 +87,13 @@ void BM_C11Irregular41Components1200s(benchmark::State& state) {
 }
 BENCHMARK(BM_C11Irregular41Components1200s)->Unit(benchmark::kMillisecond);
 
+// What an irregular run costs before its first step: the hull pressure model's Smith tables
+// (64 stations x 49 heels x 41 components) and the rest of the model.
+void BM_C11Irregular41ComponentsModelBuild(benchmark::State& state) {
+  for (auto _ : state) benchmark::DoNotOptimize(irregular_model());
+}
+BENCHMARK(BM_C11Irregular41ComponentsModelBuild)->Unit(benchmark::kMillisecond);
+
 void BM_C11ForceModelEvaluation(benchmark::State& state) {
   const motion::ShipModel model = regular_model();
   std::vector<std::complex<double>> rotors(model.component_count());

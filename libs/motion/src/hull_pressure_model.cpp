@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <span>
+#include <vector>
 
 #include "sas/core/check.h"
 #include "sas/hull/section_clip.h"
@@ -15,53 +17,104 @@ namespace {
 using Complex = std::complex<double>;
 constexpr Complex kI{0.0, 1.0};
 
-// Gauss-Legendre, 4 points on [0, 1]: exact for degree 7 along each sub-edge.
-constexpr std::array<double, 4> kGaussT{0.0694318442029737, 0.3300094782075719, 0.6699905217924281,
-                                        0.9305681557970263};
-constexpr std::array<double, 4> kGaussW{0.1739274225687269, 0.3260725774312731, 0.3260725774312731,
-                                        0.1739274225687269};
-
 struct ContourPoint {
   double y, z;
 };
 
-// The integrals over the section contour below Z = 0 when the section is heeled by `heel`
-// about O, of g(Y, Z) times the inward normal and its moment: (int g N_Y dl, int g N_Z dl,
-// int g (Y N_Z - Z N_Y) dl), for g = e^{kZ + ikYs} - 1 - ikYs (smith) or e^{kZ + ikYs} (full).
-template <class Integrand>
-std::array<Complex, 3> contour_integrals(const hull::Section& section, double draught, double heel,
-                                         double k, Integrand&& g) {
+// A contour edge below Z = 0 of a heeled section, from (y0, z0) to (y0 + dy, z0 + dz);
+// `follows` when it starts where the previous edge ended (no cut in between).
+struct WetEdge {
+  double y0, z0, dy, dz;
+  bool follows;
+};
+
+// The edges of `section` heeled by `heel` about O that lie below Z = 0, cut at Z = 0. Loops
+// are counter-clockwise, so the inward normal times dl is (-dz, dy).
+void wet_edges(const hull::Section& section, double draught, double heel,
+               std::vector<WetEdge>& out) {
   const double c = std::cos(heel), s = std::sin(heel);
-  std::array<Complex, 3> sum{};
+  out.clear();
   for (const hull::SectionLoop& loop : section.loops) {
+    bool previous_whole = false;  // the previous edge of this loop was kept uncut at its end
     for (std::size_t i = 0; i < loop.size(); ++i) {
       const hull::SectionPoint& a = loop[i];
       const hull::SectionPoint& b = loop[(i + 1) % loop.size()];
       ContourPoint p0{a.y * c - (a.z - draught) * s, a.y * s + (a.z - draught) * c};
       ContourPoint p1{b.y * c - (b.z - draught) * s, b.y * s + (b.z - draught) * c};
-      if (p0.z >= 0.0 && p1.z >= 0.0) continue;
-      // Keep the part below Z = 0.
+      if (p0.z >= 0.0 && p1.z >= 0.0) {
+        previous_whole = false;
+        continue;
+      }
+      const bool follows = previous_whole && p0.z <= 0.0;
+      previous_whole = p1.z <= 0.0;
       if (p0.z > 0.0 || p1.z > 0.0) {
         const double t = p0.z / (p0.z - p1.z);
         const ContourPoint cut{p0.y + t * (p1.y - p0.y), 0.0};
         (p0.z > 0.0 ? p0 : p1) = cut;
       }
-      const double dy = p1.y - p0.y, dz = p1.z - p0.z;
-      const double length = std::hypot(dy, dz);
-      // Sub-edges short enough that e^{ikY} turns by less than half a radian on each.
-      const int pieces = 1 + static_cast<int>(length * std::max(k, 1e-9) / 0.5);
-      for (int piece = 0; piece < pieces; ++piece) {
-        for (std::size_t q = 0; q < kGaussT.size(); ++q) {
-          const double t = (piece + kGaussT[q]) / pieces;
-          const double y = p0.y + t * dy, z = p0.z + t * dz;
-          const Complex value = g(y, z) * (kGaussW[q] / pieces);
-          // Loops are counter-clockwise: the inward normal times dl is (-dz, dy).
-          sum[0] += value * (-dz);
-          sum[1] += value * dy;
-          sum[2] += value * (y * dy + z * dz);
-        }
-      }
+      out.push_back({p0.y, std::min(p0.z, 0.0), p1.y - p0.y,
+                     std::min(p1.z, 0.0) - std::min(p0.z, 0.0), follows});
     }
+  }
+}
+
+// E0 = int_0^1 e^{b t} dt and E1 = int_0^1 t e^{b t} dt; returns e^b. Closed forms
+// (e^b - 1)/b and (e^b (b - 1) + 1)/b^2 for |b| >= 0.1, where they lose at most ~2e-14 to
+// cancellation; below, their Taylor series to b^7, whose remainder is under 0.1^8 / 8! ~ 3e-13.
+Complex exponential_moments(Complex b, Complex& e0, Complex& e1) {
+  if (std::norm(b) >= 0.01) {
+    const Complex exp_b = std::exp(b);
+    e0 = (exp_b - 1.0) / b;
+    e1 = (exp_b * (b - 1.0) + 1.0) / (b * b);
+    return exp_b;
+  }
+  // E0 = sum b^n / (n + 1)!, E1 = sum b^n / (n! (n + 2)), by Horner.
+  static constexpr std::array<double, 8> c0{1.0,       1.0 / 2,   1.0 / 6,    1.0 / 24,
+                                            1.0 / 120, 1.0 / 720, 1.0 / 5040, 1.0 / 40320};
+  static constexpr std::array<double, 8> c1{1.0 / 2,   1.0 / 3,   1.0 / 8,    1.0 / 30,
+                                            1.0 / 144, 1.0 / 840, 1.0 / 5760, 1.0 / 45360};
+  e0 = c0[7];
+  e1 = c1[7];
+  for (int n = 6; n >= 0; --n) {
+    e0 = e0 * b + c0[static_cast<std::size_t>(n)];
+    e1 = e1 * b + c1[static_cast<std::size_t>(n)];
+  }
+  return 1.0 + b * e0;
+}
+
+// Over the wet edges: (int g N_Y dl, int g N_Z dl, int g (Y N_Z - Z N_Y) dl) for
+// g = e^{kZ + i ks Y}, exactly: along an edge the exponent is linear in the edge parameter t,
+// so g = e^{alpha + beta t} integrates in closed form. g at an edge's end is carried to the next
+// edge's start, so a contour costs one complex exponential per cut, not per edge.
+std::array<Complex, 3> exponential_integrals(std::span<const WetEdge> edges, double k, double ks) {
+  std::array<Complex, 3> sum{};
+  Complex start{};
+  for (const WetEdge& e : edges) {
+    if (!e.follows) start = std::exp(Complex{k * e.z0, ks * e.y0});
+    const Complex beta{k * e.dz, ks * e.dy};
+    Complex e0, e1;
+    const Complex exp_beta = exponential_moments(beta, e0, e1);
+    const Complex i0 = start * e0, i1 = start * e1;  // int g dt, int t g dt
+    sum[0] += i0 * (-e.dz);
+    sum[1] += i0 * e.dy;
+    sum[2] += i0 * (e.y0 * e.dy + e.z0 * e.dz) + i1 * (e.dy * e.dy + e.dz * e.dz);
+    start *= exp_beta;
+  }
+  return sum;
+}
+
+// The same for g = 1 + i ks Y, exactly (polynomial in t).
+std::array<Complex, 3> polynomial_integrals(std::span<const WetEdge> edges, double ks) {
+  std::array<Complex, 3> sum{};
+  for (const WetEdge& e : edges) {
+    const double mid_y = e.y0 + 0.5 * e.dy;
+    const Complex g_mean{1.0, ks * mid_y};  // int g dt
+    const double c0 = e.y0 * e.dy + e.z0 * e.dz, c1 = e.dy * e.dy + e.dz * e.dz;
+    sum[0] += g_mean * (-e.dz);
+    sum[1] += g_mean * e.dy;
+    // int (1 + i ks (y0 + t dy)) (c0 + c1 t) dt
+    sum[2] +=
+        Complex{c0 + 0.5 * c1, ks * (e.y0 * c0 + 0.5 * (e.y0 * c1 + e.dy * c0) + e.dy * c1 / 3.0)};
   }
   return sum;
 }
@@ -95,6 +148,7 @@ HullPressureModel::HullPressureModel(const hull::Hull& hull, double draught, con
   const auto sections = hull.sections();
   const auto weights = hull.weights();
   bool any_wetted = false;
+  std::vector<WetEdge> edges;
   for (std::size_t i = 0; i < sections.size(); ++i) {
     Station st(
         hull::ChunkedSection(options.simplify_tolerance > 0.0
@@ -110,26 +164,26 @@ HullPressureModel::HullPressureModel(const hull::Hull& hull, double draught, con
     st.phasor.resize(n_waves);
     st.smith.assign(heel_count_ * n_waves * 6, Complex{});
     st.linear.assign(n_waves * 3, Complex{});
+    wet_edges(st.section.section(), draught, 0.0, edges);
     for (std::size_t n = 0; n < n_waves; ++n) {
       st.phasor[n] = waves_[n].complex_amplitude * std::polar(1.0, k_cos_mu_[n] * st.x);
-      const double k = waves_[n].wave_number, ks = k_sin_mu_[n];
-      const auto full = [&](double y, double z) {
-        return std::exp(Complex{k * std::min(z, 0.0), ks * y});
-      };
-      const auto linear = contour_integrals(st.section.section(), draught, 0.0, k, full);
+      const auto linear = exponential_integrals(edges, waves_[n].wave_number, k_sin_mu_[n]);
       for (int m = 0; m < 3; ++m) st.linear[n * 3 + static_cast<std::size_t>(m)] = linear[m];
-      if (options.froude_krylov != FroudeKrylovModel::kNonlinear || !options.smith_effect) continue;
+    }
+    if (options.froude_krylov == FroudeKrylovModel::kNonlinear && options.smith_effect) {
       // The Smith correction in two parts, so that the run can move the contour vertically by
       // d (heave and pitch) with e^{k d} on the first: e^{kZ + ikYs} and 1 + ikYs.
-      const auto polynomial = [&](double y, double) { return Complex{1.0, ks * y}; };
       for (std::size_t h = 0; h < heel_count_; ++h) {
         const double heel =
             -options.max_table_heel + static_cast<double>(h) * options.table_heel_step;
-        const auto e = contour_integrals(st.section.section(), draught, heel, k, full);
-        const auto p = contour_integrals(st.section.section(), draught, heel, k, polynomial);
-        for (int m = 0; m < 3; ++m) {
-          st.smith[(h * n_waves + n) * 6 + static_cast<std::size_t>(m)] = e[m];
-          st.smith[(h * n_waves + n) * 6 + 3 + static_cast<std::size_t>(m)] = p[m];
+        wet_edges(st.section.section(), draught, heel, edges);
+        for (std::size_t n = 0; n < n_waves; ++n) {
+          const auto e = exponential_integrals(edges, waves_[n].wave_number, k_sin_mu_[n]);
+          const auto p = polynomial_integrals(edges, k_sin_mu_[n]);
+          for (int m = 0; m < 3; ++m) {
+            st.smith[(h * n_waves + n) * 6 + static_cast<std::size_t>(m)] = e[m];
+            st.smith[(h * n_waves + n) * 6 + 3 + static_cast<std::size_t>(m)] = p[m];
+          }
         }
       }
     }
@@ -172,7 +226,9 @@ Vector6d HullPressureModel::evaluate(const Vector6d& eta,
   for (std::size_t i = 0; i < stations_.size(); ++i) {
     const Station& st = stations_[i];
     double zeta = 0.0, slope_y = 0.0;
-    Complex smith_y{}, smith_z{}, smith_m{};
+    // Only the real parts of the Smith integrals are loads: accumulated in real arithmetic
+    // (a std::complex product also carries the NaN-recovery branches of C Annex G).
+    double smith[3] = {0.0, 0.0, 0.0};
     if (!nonlinear && immersion_wanted) {
       // The linear model clips at the calm surface; the elevation is wanted for the output only.
       double elevation = 0.0;
@@ -184,20 +240,22 @@ Vector6d HullPressureModel::evaluate(const Vector6d& eta,
       const Complex* t1 = t0 + n_waves * 6;
       const double lift = eta[2] + r(2, 0) * st.x;  // vertical displacement of the station
       for (std::size_t n = 0; n < n_waves; ++n) {
-        const Complex q = st.phasor[n] * rotors[n];
-        zeta += q.real();
-        slope_y -= k_sin_mu_[n] * q.imag();
+        const double pr = st.phasor[n].real(), pi = st.phasor[n].imag();
+        const double rr = rotors[n].real(), ri = rotors[n].imag();
+        const double qr = pr * rr - pi * ri, qi = pr * ri + pi * rr;  // q = phasor * rotor
+        zeta += qr;
+        slope_y -= k_sin_mu_[n] * qi;
         const double decay = std::exp(waves_[n].wave_number * lift);
         const Complex* a = t0 + 6 * n;
         const Complex* b = t1 + 6 * n;
-        const auto part = [&](int m) {
-          const Complex e = a[m] + hf * (b[m] - a[m]);
-          const Complex p = a[m + 3] + hf * (b[m + 3] - a[m + 3]);
-          return q * (decay * e - p);
-        };
-        smith_y += part(0);
-        smith_z += part(1);
-        smith_m += part(2);
+        for (int m = 0; m < 3; ++m) {
+          // Re{q (decay e - p)}, e and p interpolated in heel.
+          const double er = a[m].real() + hf * (b[m].real() - a[m].real());
+          const double ei = a[m].imag() + hf * (b[m].imag() - a[m].imag());
+          const double fr = a[m + 3].real() + hf * (b[m + 3].real() - a[m + 3].real());
+          const double fi = a[m + 3].imag() + hf * (b[m + 3].imag() - a[m + 3].imag());
+          smith[m] += qr * (decay * er - fr) - qi * (decay * ei - fi);
+        }
       }
       if (immersion_wanted) station_immersion[i] = zeta - lift;
     }
@@ -226,11 +284,11 @@ Vector6d HullPressureModel::evaluate(const Vector6d& eta,
     }
     if (nonlinear && options_.smith_effect) {
       const double w = st.weight * rho_g;
-      load[1] += w * smith_y.real();
-      load[2] += w * smith_z.real();
-      load[3] += w * smith_m.real();
-      load[4] -= w * x * smith_z.real();
-      load[5] += w * x * smith_y.real();
+      load[1] += w * smith[0];
+      load[2] += w * smith[1];
+      load[3] += w * smith[2];
+      load[4] -= w * x * smith[1];
+      load[5] += w * x * smith[0];
     }
   }
   return load;

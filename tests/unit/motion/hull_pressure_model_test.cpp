@@ -64,6 +64,42 @@ TEST(HullPressureModel, HeeledBoxMeetsTheWallSidedFormulaExactly) {
   }
 }
 
+TEST(HullPressureModel, ObliqueWaveOnABoxMeetsTheClosedFormSectionIntegrals) {
+  // Linear Froude-Krylov on a box: per section, the bottom gives B e^{-kT} sinc(ks B / 2) in
+  // heave and the two sides -2i sin(ks B / 2) (1 - e^{-kT}) / k in sway, times the hull's own
+  // longitudinal sum S = sum_i w_i e^{i kc x_i}. The section integrals are closed forms along
+  // each edge, so only rounding remains.
+  const hull::Hull box = test::make_box(kLength, kBeam, kDepth);
+  const double amplitude = 0.7, omega = 0.8, mu = deg_to_rad(135.0);
+  const HullPressureModel model(box, kDraught, kWater, one_wave(amplitude, omega, mu),
+                                exact(FroudeKrylovModel::kLinear));
+  const double k = omega * omega / kWater.gravity;
+  const double kc = k * std::cos(mu), ks = k * std::sin(mu);
+  std::complex<double> s{};
+  for (std::size_t i = 0; i < box.sections().size(); ++i)
+    s += box.weights()[i] * std::polar(1.0, kc * box.sections()[i].x);
+  const double rho_g_a = kWater.density * kWater.gravity * amplitude;
+  const std::complex<double> heave =
+      rho_g_a * kBeam * std::exp(-k * kDraught) * std::sin(ks * kBeam / 2) / (ks * kBeam / 2) * s;
+  const std::complex<double> sway = rho_g_a * std::complex<double>(0.0, -2.0) *
+                                    std::sin(ks * kBeam / 2) * (1.0 - std::exp(-k * kDraught)) / k *
+                                    s;
+  // Roll about O: the sides' -Z N_Y with int_{-T}^0 Z e^{kZ} dZ, the bottom's Y N_Z with
+  // int_{-b}^{b} y e^{i ks y} dy = 2i (sin(ks b) / ks^2 - b cos(ks b) / ks), b = B / 2.
+  const double b = kBeam / 2, t = kDraught;
+  const double z_moment = -1.0 / (k * k) + std::exp(-k * t) * (t / k + 1.0 / (k * k));
+  const std::complex<double> roll =
+      rho_g_a *
+      (std::complex<double>(0.0, 2.0) * std::sin(ks * b) * z_moment +
+       std::exp(-k * t) * std::complex<double>(0.0, 2.0) *
+           (std::sin(ks * b) / (ks * ks) - b * std::cos(ks * b) / ks)) *
+      s;
+  const Vector6cd f = model.linear_excitation()[0];
+  EXPECT_LT(std::abs(f[2] - heave), 1e-12 * std::abs(heave));
+  EXPECT_LT(std::abs(f[1] - sway), 1e-12 * std::abs(sway));
+  EXPECT_LT(std::abs(f[3] - roll), 1e-12 * std::abs(roll));
+}
+
 // The complex amplitude F of the wave part of the load, F(t) = Re{F r}, from two rotors.
 Vector6cd wave_amplitude(const HullPressureModel& model, const Vector6d& eta) {
   const std::complex<double> one{1.0, 0.0}, minus_i{0.0, -1.0}, zero{0.0, 0.0};
