@@ -18,6 +18,20 @@ if(DEFINED ENV{CI})
   set(SAS_WARNINGS_AS_ERRORS ON)
 endif()
 
+# libFuzzer fuzzers (tests/fuzz, tools/fuzz.sh): clang only, in a build directory of their own,
+# where every target is instrumented. That build looks for crashes; the gcc build keeps the
+# warnings in check, so they are not errors here.
+option(SAS_FUZZ "Build the libFuzzer fuzzers of tests/fuzz (clang, own build directory)" OFF)
+if(SAS_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "SAS_FUZZ=ON needs clang: -DCMAKE_CXX_COMPILER=clang++")
+  endif()
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=undefined
+                      -fno-omit-frame-pointer -gline-tables-only)
+  add_link_options(-fsanitize=address,undefined)
+  set(SAS_WARNINGS_AS_ERRORS OFF)
+endif()
+
 # Warnings apply to the project's own targets only, never to generated code.
 add_library(sas_warnings INTERFACE)
 target_compile_options(sas_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow -Wconversion
@@ -46,3 +60,6 @@ add_subdirectory(tools)
 
 enable_testing()
 add_subdirectory(tests)
+if(SAS_FUZZ)
+  add_subdirectory(tests/fuzz)
+endif()

@@ -5,7 +5,8 @@
 add_library(sas_proto ${CMAKE_CURRENT_SOURCE_DIR}/vessel_config.proto
                       ${CMAKE_CURRENT_SOURCE_DIR}/hydro_database.proto
                       ${CMAKE_CURRENT_SOURCE_DIR}/polar_database.proto
-                      ${CMAKE_CURRENT_SOURCE_DIR}/service_config.proto)
+                      ${CMAKE_CURRENT_SOURCE_DIR}/service_config.proto
+                      ${CMAKE_CURRENT_SOURCE_DIR}/service_state.proto)
 add_library(sas::proto ALIAS sas_proto)
 set(SAS_PROTO_OUT ${CMAKE_CURRENT_BINARY_DIR}/proto)
 file(MAKE_DIRECTORY ${SAS_PROTO_OUT})
@@ -18,7 +19,7 @@ target_link_libraries(sas_proto PUBLIC protobuf::libprotobuf)
 
 # --- Fast DDS (fastddsgen) ----------------------------------------------------------------
 set(SAS_IDL_FILES nav_state wave_spectrum loading_condition roll_risk polar_lookup alert
-                  alert_command service_health)
+                  alert_command service_health sim_clock)
 set(SAS_DDS_OUT ${CMAKE_CURRENT_BINARY_DIR}/dds)
 set(SAS_DDS_TMP ${CMAKE_CURRENT_BINARY_DIR}/dds_tmp)
 file(MAKE_DIRECTORY ${SAS_DDS_OUT}/sas/dds ${SAS_DDS_TMP})

@@ -26,18 +26,55 @@ sas_add_test_dir(test_dds unit/dds unit sas::dds_types)
 sas_add_test_dir(test_roll_advisor unit/roll_advisor unit sas::roll_advisor sas::io)
 sas_add_test_dir(test_service_integration integration/service integration sas::roll_advisor
                  sas::dds_common sas::io)
-sas_add_test_dir(test_cli unit/cli unit sas::io)
+sas_add_test_dir(test_cli unit/cli unit sas::io sas::motion)  # motion: the C11 fixture
 sas_add_test_dir(test_survey unit/survey unit sas::survey sas::io)
 sas_add_test_dir(test_risk unit/risk unit sas::risk sas::io)
 sas_add_test_dir(test_recording unit/recording unit sas::recording sas::proto)
 sas_add_test_dir(test_calibration unit/calibration unit sas::calibration)
+sas_add_test_dir(test_voyage_tools unit/voyage_tools unit sas::voyage_tools sas::parametric)
+sas_add_test_dir(test_voyage_integration integration/voyage integration sas::voyage_tools
+                 sas::roll_advisor sas::dds_common sas::recording)
+sas_add_test_dir(test_bridge unit/bridge unit sas::bridge_display PkgConfig::CAIRO)
+sas_add_test_dir(test_hil unit/hil unit sas::hil_rig_logic)
+sas_add_test_dir(test_hil_integration integration/hil integration sas::hil_rig sas::roll_advisor
+                 sas::dds_common sas::io)
+sas_add_test_dir(test_security_integration integration/security integration sas::roll_advisor
+                 sas::dds_common sas::core)
+sas_add_test_dir(test_durable_state unit/durable_state unit sas::roll_advisor sas::proto)
+sas_add_test_dir(test_dds_security unit/dds_security unit sas::roll_advisor sas::dds_common
+                 sas::core)
+sas_add_test_dir(test_durable_state_integration integration/durable_state integration
+                 sas::roll_advisor sas::dds_common)
+sas_add_test_dir(test_nmea unit/nmea unit sas::nmea)
+# Regression tests of what the fuzzers found, and of the parsers' from-memory entry points.
+sas_add_test_dir(test_fuzz_regressions fuzz/regressions unit sas::io sas::recording sas::nmea)
+sas_add_test_dir(test_nmea_integration integration/nmea integration sas::nmea sas::dds_common
+                 sas::dds_types sas::roll_advisor protobuf::libprotobuf)
 sas_add_test_dir(test_validation validation validation sas::io sas::hull sas::strip sas::motion
                  sas::parametric)
 
 add_dependencies(test_cli sas)
+if(TARGET test_hil_integration)
+  add_dependencies(test_hil_integration sas)  # runs sas hil and sas bridge
+endif()
+if(TARGET test_nmea_integration)
+  add_dependencies(test_nmea_integration sas)
+endif()
+if(TARGET test_voyage_integration)
+  add_dependencies(test_voyage_integration sas)  # the CLI tests run build/bin/sas
+endif()
 if(TARGET test_service_integration)
   add_dependencies(test_service_integration roll_advisor)
+endif()
+if(TARGET test_durable_state_integration)
+  add_dependencies(test_durable_state_integration roll_advisor)
 endif()
 
 add_subdirectory(bench)
 add_subdirectory(unit/recording)  # test protos and the @mcap/core interop test
+# @mcap/core reads a voyage-tools recording (CDR messages, omgidl schemas) with every CRC checked.
+add_test(NAME voyage_mcap_core_interop
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/unit/recording/mcap_check/run_check.sh
+                 $<TARGET_FILE:test_voyage_tools> ${CMAKE_CURRENT_SOURCE_DIR}/unit/recording/mcap_check
+                 ${CMAKE_CURRENT_BINARY_DIR}/unit/voyage_tools/mcap_check VoyageMcapInterop.WritesFixture)
+set_tests_properties(voyage_mcap_core_interop PROPERTIES LABELS integration TIMEOUT 300)

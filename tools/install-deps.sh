@@ -15,6 +15,7 @@ packages=(
   zlib1g-dev
   slurmctld slurmd slurm-client  # the survey's single-node Slurm test (auth/none, no munge)
   libcairo2-dev
+  clang libclang-rt-14-dev  # tools/fuzz.sh: libFuzzer and the sanitizers
 )
 
 missing=()

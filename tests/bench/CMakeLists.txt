@@ -4,6 +4,9 @@ if(SAS_BENCH_SOURCES)
   target_link_libraries(sas_bench PRIVATE sas::io sas::hull sas::waves sas::strip sas::motion sas::survey sas::risk benchmark::benchmark_main
                                           sas_warnings)
   target_compile_definitions(sas_bench PRIVATE SAS_SOURCE_DIR="${SAS_SOURCE_DIR}")
+  if(TARGET sas::roll_advisor)  # the service latency bench (DDS shared memory)
+    target_link_libraries(sas_bench PRIVATE sas::roll_advisor sas::dds_common)
+  endif()
   # Benchmarks are measured by hand (build/bin/sas_bench); ctest only checks that they run.
   add_test(NAME bench_smoke COMMAND sas_bench --benchmark_min_time=0.01)
   set_tests_properties(bench_smoke PROPERTIES LABELS bench)

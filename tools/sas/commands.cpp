@@ -17,7 +17,17 @@ void register_survey(CLI::App& app);
 void register_sgisc(CLI::App& app);
 void register_circ1228(CLI::App& app);
 void register_decay(CLI::App& app);
+void register_forced_oscillation(CLI::App& app);
+void register_validate(CLI::App& app);
 void register_polar(CLI::App& app);
+void register_record(CLI::App& app);
+void register_replay(CLI::App& app);
+void register_voyage(CLI::App& app);
+void register_nmea_gateway(CLI::App& app);
+void register_bridge(CLI::App& app);
+#ifdef SAS_HAVE_HIL_RIG
+void register_hil(CLI::App& app);
+#endif
 
 void register_commands(CLI::App& app) {
   register_hydrostatics(app);
@@ -35,7 +45,17 @@ void register_commands(CLI::App& app) {
   register_sgisc(app);
   register_circ1228(app);
   register_decay(app);
+  register_forced_oscillation(app);
+  register_validate(app);
   register_polar(app);
+  register_record(app);
+  register_replay(app);
+  register_voyage(app);
+  register_nmea_gateway(app);
+  register_bridge(app);
+#ifdef SAS_HAVE_HIL_RIG
+  register_hil(app);
+#endif
 }
 
 }  // namespace sas::cli

@@ -18,6 +18,7 @@
 #include "sas/core/units.h"
 #include "sas/io/json_object.h"
 #include "sas/io/numeric_csv.h"
+#include "sas/io/vessel_damping_writer.h"
 #include "sas/motion/ship_model_builder.h"
 #include "sas/motion/simulation.h"
 #include "sas/motion/vessel_roll_damping.h"
@@ -35,6 +36,7 @@ struct Options {
   double duration_s = 600.0;
   std::string vessel_path;
   std::string loading_name;
+  std::string write_loading;
   bool json = false;
 };
 
@@ -128,14 +130,56 @@ Record recorded_decay(const Options& o) {
   return out;
 }
 
+// What --write-loading puts into the loading: the energy method's B1 and B2 less the wave
+// radiation B44 at the measured natural frequency (the simulator adds that from strip theory).
+struct WrittenDamping {
+  hull::MeasuredRollDamping damping;
+  double total_linear = 0.0, radiation = 0.0;  // [N m s]
+};
+
+WrittenDamping write_loading(const Options& o, const calibration::RollDecayAnalysis& a,
+                             double inertia) {
+  SAS_THROW_UNLESS(!o.simulate, "decay: --write-loading takes a --record, not --simulate");
+  SAS_THROW_UNLESS(std::isfinite(o.speed_kn) && o.speed_kn >= 0.0,
+                   "decay: --speed-kn must be >= 0 kn, got ", o.speed_kn);
+  HullOptions h;
+  h.vessel_path = o.vessel_path;
+  h.loading_name = o.loading_name;
+  const HullContext c = load_hull_context(h);
+  const hull::LoadingCondition& config = c.vessel->loading(c.loading->name);
+  const strip::HydroDatabase db = cached_hydro_database(*c.vessel, *c.loading, config, {});
+  WrittenDamping w;
+  w.radiation = db.radiation_at(2.0 * kPi / a.natural_period, kn_to_m_s(o.speed_kn)).damping(3, 3);
+  w.total_linear = a.energy.linear * inertia;
+  SAS_THROW_UNLESS(w.total_linear >= w.radiation, "decay: --write-loading: the measured B1 ",
+                   w.total_linear, " N m s is below the strip-theory radiation B44 ", w.radiation,
+                   " N m s at the measured frequency; nothing viscous is left to write");
+  w.damping.linear = w.total_linear - w.radiation;
+  w.damping.quadratic = std::max(0.0, a.energy.quadratic * inertia);
+  char source[512];
+  std::snprintf(source, sizeof source,
+                "sas decay %s at %.2f kn: energy method B1 %.6g N m s less radiation B44 %.6g N "
+                "m s, B2 %.6g N m s^2, natural period %.4f s",
+                o.record_path.c_str(), o.speed_kn, w.total_linear, w.radiation, w.damping.quadratic,
+                a.natural_period);
+  w.damping.source = source;
+  io::write_measured_roll_damping(o.vessel_path, c.loading->name, w.damping, o.write_loading);
+  return w;
+}
+
 void run(const Options& o) {
   SAS_THROW_UNLESS(o.simulate != !o.record_path.empty(),
                    "decay: give exactly one of --record FILE.csv and --simulate");
+  SAS_THROW_UNLESS(o.write_loading.empty() || (!o.vessel_path.empty() && !o.loading_name.empty()),
+                   "decay: --write-loading needs --vessel and --loading");
   const Record record = o.simulate ? simulated_decay(o) : recorded_decay(o);
   const std::vector<double>& time = record.time;
   const std::vector<double>& roll = record.roll;
   const calibration::RollDecayAnalysis a = calibration::analyse_roll_decay(time, roll);
   const std::optional<double> inertia = roll_inertia(o, a.natural_period);
+  const std::optional<WrittenDamping> written =
+      o.write_loading.empty() ? std::nullopt
+                              : std::optional<WrittenDamping>(write_loading(o, a, *inertia));
   if (o.json) {
     io::JsonObject out;
     out.set("record", o.simulate ? std::string("simulated") : o.record_path)
@@ -157,6 +201,16 @@ void run(const Options& o) {
       io::JsonObject input;
       input.set("B1_N_m_s", record.input->linear).set("B2_N_m_s2", record.input->quadratic);
       out.set("simulator_viscous_damping", input);
+    }
+    if (written) {
+      io::JsonObject w;
+      w.set("file", o.write_loading)
+          .set("loading", o.loading_name)
+          .set("B1_N_m_s", written->damping.linear)
+          .set("B2_N_m_s2", written->damping.quadratic)
+          .set("total_B1_N_m_s", written->total_linear)
+          .set("radiation_B44_N_m_s", written->radiation);
+      out.set("written_loading", w);
     }
     std::cout << out.to_string() << '\n';
     return;
@@ -181,6 +235,12 @@ void run(const Options& o) {
   print_damping("energy method, linear only:", a.energy_linear, inertia);
   print_damping("Froude extinction, linear + quadratic:", a.froude, inertia);
   print_damping("Froude extinction, linear only:", a.froude_linear, inertia);
+  if (written)
+    std::printf(
+        "  written into %s, loading %s: B1 %.4g N m s (energy method %.4g less radiation B44 "
+        "%.4g), B2 %.4g N m s^2\n",
+        o.write_loading.c_str(), o.loading_name.c_str(), written->damping.linear,
+        written->total_linear, written->radiation, written->damping.quadratic);
 }
 
 }  // namespace
@@ -194,11 +254,16 @@ void register_decay(CLI::App& app) {
               "analyse the simulator's own calm-water decay (needs --vessel and --loading)");
   c->add_option("--initial-roll", o->initial_roll_deg,
                 "--simulate: roll released from [deg] (default 20)");
-  c->add_option("--speed-kn", o->speed_kn, "--simulate: ship speed [kn] (default 0)");
+  c->add_option("--speed-kn", o->speed_kn,
+                "ship speed [kn] (default 0): of --simulate, or of the record for --write-loading");
   c->add_option("--duration", o->duration_s, "--simulate: simulated time [s] (default 600)");
   c->add_option("--vessel", o->vessel_path,
                 "vessel folder, for the damping in N m s (with --loading)");
   c->add_option("--loading", o->loading_name, "loading condition of the vessel");
+  c->add_option("--write-loading", o->write_loading,
+                "write the energy method's damping (less the strip-theory radiation B44) into "
+                "the loading as its measured roll damping: the vessel .pbtxt to write (may be "
+                "the vessel's own; comments are not kept)");
   c->add_flag("--json", o->json, "print one JSON object");
   c->callback([o] { run(*o); });
 }

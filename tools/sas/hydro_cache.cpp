@@ -1,181 +1,26 @@
 #include "hydro_cache.h"
 
-#include <unistd.h>
-
-#include <algorithm>
-#include <chrono>
-#include <cmath>
-#include <cstdio>
-#include <cstdlib>
-#include <ctime>
-#include <system_error>
-#include <thread>
+#include <optional>
 
 #include "progress_bar.h"
-#include "sas/core/check.h"
-#include "sas/core/units.h"
-#include "sas/io/hydro_database_file.h"
-#include "value_range.h"
 
 namespace sas::cli {
-
-namespace fs = std::filesystem;
-
-namespace {
-
-std::string environment(const char* name) {
-  const char* value = std::getenv(name);
-  return value != nullptr ? std::string(value) : std::string();
-}
-
-std::string file_name_part(const std::string& name) {
-  std::string out = name.empty() ? std::string("unnamed") : name;
-  for (char& c : out) {
-    const bool keep = (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') ||
-                      c == '.' || c == '_' || c == '-';
-    if (!keep) c = '_';
-  }
-  return out;
-}
-
-std::vector<double> scaled(std::vector<double> values, double factor) {
-  for (double& v : values) v *= factor;
-  return values;
-}
-
-std::string utc_now() {
-  const std::time_t now = std::time(nullptr);
-  std::tm utc{};
-  ::gmtime_r(&now, &utc);
-  char text[32];
-  std::strftime(text, sizeof text, "%Y-%m-%dT%H:%M:%SZ", &utc);
-  return text;
-}
-
-bool same_axes(const strip::HydroGrid& a, const strip::HydroGrid& b) {
-  return a.omega == b.omega && a.speeds == b.speeds && a.headings == b.headings &&
-         a.heels == b.heels;
-}
-
-// Writes next to `path` and renames over it, so a reader sees the old file or the whole new one.
-void write_atomically(const fs::path& path, const strip::HydroDatabase& db) {
-  const fs::path temporary =
-      path.parent_path() / (path.filename().string() + ".tmp-" + std::to_string(::getpid()));
-  try {
-    io::write_hydro_database(temporary.string(), db);
-    fs::rename(temporary, path);
-  } catch (...) {
-    std::error_code ignored;
-    fs::remove(temporary, ignored);
-    throw;
-  }
-}
-
-std::string loading_fingerprint(const hull::Vessel& vessel, const hull::ResolvedLoading& loading,
-                                const hull::LoadingCondition& config) {
-  SAS_THROW_UNLESS(config.roll_radius_of_gyration && config.pitch_radius_of_gyration &&
-                       config.yaw_radius_of_gyration,
-                   "hydro cache: loading condition '", config.name,
-                   "' needs roll, pitch and yaw radii of gyration");
-  return strip::hydro_fingerprint(vessel.hull, loading, *config.roll_radius_of_gyration,
-                                  *config.pitch_radius_of_gyration, *config.yaw_radius_of_gyration);
-}
-
-}  // namespace
-
-fs::path default_cache_directory() {
-  if (const std::string dir = environment("SAS_CACHE_DIR"); !dir.empty()) return dir;
-  if (const std::string xdg = environment("XDG_CACHE_HOME"); !xdg.empty())
-    return fs::path(xdg) / "shipatsea";
-  const std::string home = environment("HOME");
-  SAS_THROW_UNLESS(!home.empty(),
-                   "hydro cache: none of SAS_CACHE_DIR, XDG_CACHE_HOME and HOME is set; set "
-                   "SAS_CACHE_DIR or give --db FILE");
-  return fs::path(home) / ".cache" / "shipatsea";
-}
-
-strip::HydroGrid simulator_hydro_grid(const hull::Vessel& vessel) {
-  strip::HydroGrid grid;
-  grid.omega = parse_range("0.15:1.6:0.025", "omega");
-  grid.speeds = scaled(parse_range("0:20:4", "speed"), kn_to_m_s(1.0));
-  if (const auto& service = vessel.particulars.service_speed; service && *service > 0.0) {
-    const bool on_grid = std::any_of(grid.speeds.begin(), grid.speeds.end(),
-                                     [&](double u) { return std::abs(u - *service) < 1e-6; });
-    if (!on_grid) {
-      grid.speeds.push_back(*service);
-      std::sort(grid.speeds.begin(), grid.speeds.end());
-    }
-  }
-  grid.headings = scaled(parse_range("0:180:30", "heading"), deg_to_rad(1.0));
-  grid.heels = scaled(parse_range("0:15:5", "heel"), deg_to_rad(1.0));
-  grid.frank.panels_per_arc = 20;
-  return grid;
-}
-
-fs::path hydro_cache_path(const fs::path& directory, const hull::Vessel& vessel,
-                          const hull::ResolvedLoading& loading,
-                          const hull::LoadingCondition& config) {
-  return directory / (file_name_part(vessel.name) + "-" + file_name_part(loading.name) + "-" +
-                      loading_fingerprint(vessel, loading, config) + ".hydro");
-}
 
 strip::HydroDatabase cached_hydro_database(const hull::Vessel& vessel,
                                            const hull::ResolvedLoading& loading,
                                            const hull::LoadingCondition& config,
                                            const CacheOptions& options, CacheOutcome* outcome) {
-  const fs::path directory =
-      options.directory.empty() ? default_cache_directory() : options.directory;
-  std::error_code error;
-  fs::create_directories(directory, error);
-  SAS_THROW_UNLESS(!error && fs::is_directory(directory), "hydro cache: cannot create ",
-                   directory.string(), ": ", error ? error.message() : "not a directory");
-  const strip::HydroGrid grid = options.grid ? *options.grid : simulator_hydro_grid(vessel);
-  CacheOutcome result;
-  result.path = hydro_cache_path(directory, vessel, loading, config);
-  const std::string fingerprint = loading_fingerprint(vessel, loading, config);
-
-  // A usable cached file is returned as it is; anything wrong with it means a rebuild.
-  if (fs::exists(result.path)) {
-    try {
-      strip::HydroDatabase db =
-          io::read_hydro_database_for(result.path.string(), vessel.name, loading.name, fingerprint);
-      if (same_axes(db.grid, grid)) {
-        if (outcome != nullptr) *outcome = result;
-        return db;
-      }
-      std::fprintf(stderr, "sas: cache file %s was built on another grid; rebuilding\n",
-                   result.path.string().c_str());
-    } catch (const std::exception& e) {
-      std::fprintf(stderr, "sas: cache file %s is unusable (%s); rebuilding\n",
-                   result.path.string().c_str(), e.what());
-    }
+  // The bar is made on the first progress report, so a cache hit prints nothing.
+  std::optional<ProgressBar> bar;
+  io::CacheOptions io_options;
+  if (options.progress) {
+    io_options.progress = [&](std::size_t done, std::size_t total) {
+      if (!bar) bar.emplace("hydro " + vessel.name + " " + loading.name + " (cache)");
+      bar->update(done, total);
+    };
   }
-
-  const int threads = options.threads > 0
-                          ? options.threads
-                          : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
-  ProgressBar bar("hydro " + vessel.name + " " + loading.name + " (cache)");
-  const auto start = std::chrono::steady_clock::now();
-  strip::HydroDatabase db = strip::build_hydro_database(vessel, loading, config, grid, threads,
-                                                        [&](std::size_t done, std::size_t total) {
-                                                          if (options.progress)
-                                                            bar.update(done, total);
-                                                        });
-  if (options.progress) bar.finish();
-  result.built = true;
-  result.build_time_s =
-      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  db.created_utc = utc_now();
-  db.generator = "sas hydro cache: Frank close-fit " + std::to_string(grid.frank.panels_per_arc) +
-                 " panels per arc, interior lid; STF; Froude-Krylov and STF diffraction excitation";
-  try {
-    write_atomically(result.path, db);
-    result.written = true;
-  } catch (const std::exception& e) {
-    std::fprintf(stderr, "sas: cannot store cache file %s (%s); continuing without it\n",
-                 result.path.string().c_str(), e.what());
-  }
-  if (outcome != nullptr) *outcome = result;
+  strip::HydroDatabase db = io::cached_hydro_database(vessel, loading, config, io_options, outcome);
+  if (bar) bar->finish();
   return db;
 }
 

@@ -1,67 +1,21 @@
-// The hydrodynamic-database cache of the command-line tool: a database the simulator needs is
-// built once per vessel and loading condition and kept on disk.
-//
-// WHERE IT LIVES: $SAS_CACHE_DIR if set, else $XDG_CACHE_HOME/shipatsea, else
-// $HOME/.cache/shipatsea (created if missing). One file per vessel and loading,
-//   <cache dir>/<vessel>-<loading>-<fingerprint>.hydro
-// with the fingerprint of strip::hydro_fingerprint (hull geometry and the loading's mass
-// properties): a changed hull or loading gets a new file name, so it is rebuilt automatically.
-// A cached file that cannot be read (corrupt, old schema, another vessel) or that was built on
-// another grid is reported on stderr in one line and rebuilt, never fatal. Files are written
-// atomically (a temporary file in the same directory, then a rename), so concurrent runs and an
-// interrupted build never leave a half-written database; stale files are never deleted (remove
-// the directory to clear the cache).
+// The command line's use of the hydrodynamic-database cache (sas/io/hydro_cache.h, shared with
+// the onboard service): the same cache with a progress bar on stderr while a database is built.
 #pragma once
 
-#include <filesystem>
-#include <optional>
-#include <string>
-
-#include "sas/hull/loading.h"
-#include "sas/hull/vessel.h"
-#include "sas/strip/hydro_database.h"
+#include "sas/io/hydro_cache.h"
 
 namespace sas::cli {
 
+using io::CacheOutcome;
+using io::default_cache_directory;
+using io::hydro_cache_path;
+using io::simulator_hydro_grid;
+
 struct CacheOptions {
-  /// The cache directory; empty: default_cache_directory().
-  std::filesystem::path directory;
-  /// The grid a missing database is built on; empty: simulator_hydro_grid(vessel).
-  std::optional<strip::HydroGrid> grid;
-  int threads = 0;       ///< worker threads for a build; 0: all cores
   bool progress = true;  ///< a progress bar on stderr while building
 };
 
-/// What cached_hydro_database did.
-struct CacheOutcome {
-  std::filesystem::path path;  ///< the cache file used (read or written)
-  bool built = false;          ///< the database was built (no usable cached file)
-  bool written = false;        ///< the built database was stored (false: reported on stderr)
-  double build_time_s = 0.0;   ///< [s], 0 when read from the cache
-};
-
-/// $SAS_CACHE_DIR, else $XDG_CACHE_HOME/shipatsea, else $HOME/.cache/shipatsea (empty variables
-/// count as unset). Throws sas::InputError when none of the three is set.
-std::filesystem::path default_cache_directory();
-
-/// The simulator's default grid: omega 0.15:1.6:0.025 rad/s, speeds 0:20:4 kn plus the
-/// vessel's service speed if given, relative headings 0:180:30 deg, heels 0:15:5 deg, Frank
-/// close-fit with 20 panels per wetted arc.
-strip::HydroGrid simulator_hydro_grid(const hull::Vessel& vessel);
-
-/// <directory>/<vessel>-<loading>-<fingerprint>.hydro (characters other than letters, digits,
-/// '.', '_' and '-' in the names become '_'). Throws sas::InputError on a loading without roll,
-/// pitch and yaw radii of gyration (the fingerprint needs them).
-std::filesystem::path hydro_cache_path(const std::filesystem::path& directory,
-                                       const hull::Vessel& vessel,
-                                       const hull::ResolvedLoading& loading,
-                                       const hull::LoadingCondition& config);
-
-/// The database of `vessel` in `loading` (configured as `config`): read from the cache when a
-/// file for this vessel, loading and fingerprint exists and holds the requested grid, else built
-/// (with a progress bar on stderr), stored atomically and returned. Failing to store it is
-/// reported on stderr, not thrown. Throws sas::InputError when the cache directory cannot be
-/// found or created, or the database cannot be built (a loading without radii of gyration).
+/// io::cached_hydro_database on the default directory and grid, all cores, with the bar.
 strip::HydroDatabase cached_hydro_database(const hull::Vessel& vessel,
                                            const hull::ResolvedLoading& loading,
                                            const hull::LoadingCondition& config,

@@ -61,6 +61,8 @@ struct Options {
   double damping_precision_deg = 0.5;
   int damping_max_tries = 10;
   bool linear_fk = false;
+  bool no_tank = false;
+  bool no_fins = false;
   std::string csv_path;
   std::string svg_path;
   bool json = false;
@@ -143,6 +145,8 @@ survey::CaseSettings case_settings(const Options& o) {
   settings.model.cummins = o.cummins;
   settings.model.heeled_coefficients = o.heeled_coefficients;
   settings.model.instantaneous_coefficients = o.instantaneous_coefficients;
+  settings.model.u_tube_tank = !o.no_tank;
+  settings.model.fins = !o.no_fins;
   survey::DampingSettings& damping = settings.damping;
   damping.model =
       o.roll_damping == "ikeda" ? survey::ViscousDamping::kIkeda : survey::ViscousDamping::kNone;
@@ -162,11 +166,13 @@ survey::CaseSettings case_settings(const Options& o) {
   return settings;
 }
 
-void write_csv(const std::string& path, const motion::SimulationResult& result) {
+// With stabilisers the rows end with the tank angle, the fin angle and the fins' roll moment.
+void write_csv(const std::string& path, const motion::SimulationResult& result, bool stabilisers) {
   std::ofstream out(path);
   SAS_THROW_UNLESS(out.good(), "simulate: cannot write --csv ", path);
   out << "time_s,surge_m,sway_m,heave_m,roll_deg,pitch_deg,yaw_deg,wave_midship_m,"
-         "restoring_roll_moment_N_m,heave_force_N,pitch_moment_N_m,linear_excitation_roll_N_m\n";
+         "restoring_roll_moment_N_m,heave_force_N,pitch_moment_N_m,linear_excitation_roll_N_m"
+      << (stabilisers ? ",tank_angle_deg,fin_angle_deg,fin_roll_moment_N_m\n" : "\n");
   char line[512];
   for (const motion::TimeSample& s : result.series) {
     const motion::Vector6d& eta = s.position;
@@ -175,6 +181,13 @@ void write_csv(const std::string& path, const motion::SimulationResult& result) 
                   "%.4f,%.6f,%.6f,%.6f,%.6f,%.6f,%.6f,%.6f,%.9g,%.9g,%.9g,%.9g\n", s.time, eta[0],
                   eta[1], eta[2], rad_to_deg(eta[3]), rad_to_deg(eta[4]), rad_to_deg(eta[5]),
                   s.wave_at_midship, f[3], f[2], f[4], s.loads.linear[3]);
+    if (stabilisers) {
+      std::string row(line);
+      row.pop_back();  // the newline
+      std::snprintf(line, sizeof line, "%s,%.6f,%.6f,%.9g\n", row.c_str(),
+                    rad_to_deg(s.stabilisers.tank_angle), rad_to_deg(s.stabilisers.fin_angle),
+                    s.stabiliser_roll_moment);
+    }
     out << line;
   }
   SAS_THROW_UNLESS(out.good(), "simulate: writing --csv ", path, " failed");
@@ -293,7 +306,26 @@ void run(const Options& o) {
     max_heave = std::max(max_heave, std::abs(s.position[2] - equilibrium[2]));
     max_pitch = std::max(max_pitch, std::abs(s.position[4] - equilibrium[4]));
   }
-  if (!o.csv_path.empty()) write_csv(o.csv_path, result);
+  // Ikeda's place is taken by a measured damping when the loading has one.
+  const char* damping_source = o.roll_damping != "ikeda"      ? "none"
+                               : config.measured_roll_damping ? "measured"
+                                                              : "ikeda";
+  // The stabilisers in the run, and their largest angles.
+  const bool tank_on = !o.no_tank && vessel.stabilisers.u_tube_tank &&
+                       vessel.stabilisers.u_tube_tank->fluid_height > 0.0;
+  const bool fins_on = !o.no_fins && vessel.stabilisers.fins.has_value();
+  const double tank_period =
+      tank_on ? 2.0 * kPi /
+                    motion::natural_frequency(motion::u_tube_tank_coefficients(
+                        *vessel.stabilisers.u_tube_tank, loading.upright.plane.draught_at_midship(),
+                        vessel.water.gravity, "simulate"))
+              : 0.0;
+  double max_tank_angle = 0.0, max_fin_angle = 0.0;
+  for (const motion::TimeSample& s : result.series) {
+    max_tank_angle = std::max(max_tank_angle, std::abs(s.stabilisers.tank_angle));
+    max_fin_angle = std::max(max_fin_angle, std::abs(s.stabilisers.fin_angle));
+  }
+  if (!o.csv_path.empty()) write_csv(o.csv_path, result, tank_on || fins_on);
   if (!o.svg_path.empty()) {
     std::snprintf(text, sizeof text, "%s %s at %.1f kn, heading %.0f deg: %s", vessel.name.c_str(),
                   loading.name.c_str(), o.speed_kn, o.heading_deg, sea_description.c_str());
@@ -316,7 +348,13 @@ void run(const Options& o) {
         .set("radiation", o.cummins ? "cummins" : "single-frequency")
         .set("heeled_coefficients", o.heeled_coefficients)
         .set("coefficients_surface", o.instantaneous_coefficients ? "instantaneous" : "mean")
+        .set("u_tube_tank", tank_on)
+        .set("fins", fins_on)
+        .set("tank_natural_period_s", tank_period)
+        .set("max_tank_angle_deg", rad_to_deg(max_tank_angle))
+        .set("max_fin_angle_deg", rad_to_deg(max_fin_angle))
         .set("roll_damping", o.roll_damping)
+        .set("roll_damping_source", damping_source)
         .set("natural_roll_period_s", 2.0 * kPi / omega_roll)
         .set("capsize_angle_deg", rad_to_deg(capsize_roll))
         .set("max_roll_deg", rad_to_deg(result.summary.max_roll))
@@ -359,8 +397,12 @@ void run(const Options& o) {
   std::printf(
       "  natural roll period %.2f s; roll damping %s: B1 %.5g N m s, B2 %.5g N m s^2; radiation "
       "at omega_e %.4f rad/s; capsize angle %.1f deg\n",
-      2.0 * kPi / omega_roll, o.roll_damping.c_str(), viscous.linear, viscous.quadratic, omega_e,
+      2.0 * kPi / omega_roll, damping_source, viscous.linear, viscous.quadratic, omega_e,
       rad_to_deg(capsize_roll));
+  if (tank_on)
+    std::printf("  U-tube tank: natural period %.2f s, largest tank angle %.2f deg\n", tank_period,
+                rad_to_deg(max_tank_angle));
+  if (fins_on) std::printf("  fins: largest fin angle %.2f deg\n", rad_to_deg(max_fin_angle));
   std::printf("  %s at t = %.2f s after %zu steps (%.2f s wall time)\n", terminal, result.end_time,
               result.steps, wall_time);
   if (result.terminal != motion::TerminalState::kCompleted)
@@ -435,6 +477,8 @@ void register_simulate(CLI::App& app) {
               "and B at one encounter frequency");
   c->add_flag("--linear-fk", o->linear_fk,
               "linear Froude-Krylov (calm upright hull) instead of the instantaneous hull");
+  c->add_flag("--no-tank", o->no_tank, "leave out the vessel's U-tube anti-roll tank");
+  c->add_flag("--no-fins", o->no_fins, "leave out the vessel's fin stabilisers");
   c->add_option("--csv", o->csv_path, "write the time series (CSV)");
   c->add_option("--svg", o->svg_path, "plot roll, pitch, heave and wave against time (SVG)");
   c->add_flag("--json", o->json, "print one JSON object");

@@ -88,6 +88,8 @@ void add_survey_options(CLI::App& c, SurveyOptions& o) {
              "A and B about the instantaneous surface (each station follows its immersion)");
   c.add_flag("--cummins", o.cummins, "radiation by the Cummins convolution");
   c.add_flag("--linear-fk", o.linear_fk, "linear Froude-Krylov (calm upright hull)");
+  c.add_flag("--no-tank", o.no_tank, "leave out the vessel's U-tube anti-roll tank");
+  c.add_flag("--no-fins", o.no_fins, "leave out the vessel's fin stabilisers");
   c.add_option("--threads", o.threads, "worker threads (default: every core)");
   c.add_option("--out", o.out, "directory for report.csv and polar.pb");
   c.add_flag("--resume", o.resume, "continue the survey in --out, skipping the runs it holds");
@@ -132,6 +134,8 @@ survey::SurveySpec survey_spec(const SurveyOptions& o) {
   s.model.cummins = o.cummins;
   s.model.heeled_coefficients = o.heeled_coefficients;
   s.model.instantaneous_coefficients = o.instantaneous_coefficients;
+  s.model.u_tube_tank = !o.no_tank;
+  s.model.fins = !o.no_fins;
   s.damping.model =
       o.roll_damping == "none" ? survey::ViscousDamping::kNone : survey::ViscousDamping::kIkeda;
   s.damping.amplitude = deg_to_rad(o.damping_amplitude_deg);

@@ -41,6 +41,8 @@ struct SurveyOptions {
   bool heeled_coefficients = false;
   bool instantaneous_coefficients = false;
   bool linear_fk = false;
+  bool no_tank = false;
+  bool no_fins = false;
   unsigned threads = 0;
   std::string out;
   bool resume = false;

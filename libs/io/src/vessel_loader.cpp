@@ -34,6 +34,14 @@ double require_positive(bool present, double value, const std::string& source, c
   return value;
 }
 
+double require_non_negative(bool present, double value, const std::string& source,
+                            const char* field, const char* unit) {
+  SAS_THROW_UNLESS(present, source, ": ", field, " is missing");
+  SAS_THROW_UNLESS(std::isfinite(value) && value >= 0.0, source, ": ", field, " must be >= 0 ",
+                   unit, ", got ", value);
+  return value;
+}
+
 std::optional<double> optional_positive(bool present, double value, const std::string& source,
                                         const char* field, const char* unit) {
   if (!present) return std::nullopt;
@@ -173,7 +181,80 @@ hull::LoadingCondition convert_loading(const pb::LoadingCondition& in, const std
   lc.natural_roll_period =
       optional_positive(in.has_natural_roll_period_s(), in.natural_roll_period_s(), where,
                         "natural_roll_period_s", "s");
+  if (in.has_measured_roll_damping()) {
+    const pb::MeasuredRollDamping& m = in.measured_roll_damping();
+    const std::string at = where + ": measured_roll_damping";
+    hull::MeasuredRollDamping damping;
+    damping.linear =
+        require_non_negative(m.has_linear_n_m_s(), m.linear_n_m_s(), at, "linear_N_m_s", "N m s");
+    damping.quadratic = require_non_negative(m.has_quadratic_n_m_s2(), m.quadratic_n_m_s2(), at,
+                                             "quadratic_N_m_s2", "N m s^2");
+    damping.source = m.source();
+    lc.measured_roll_damping = damping;
+  }
   return lc;
+}
+
+hull::UTubeTank convert_tank(const pb::UTubeTank& in, const hull::Particulars& ship,
+                             const std::string& where) {
+  hull::UTubeTank t;
+  t.length = require_positive(in.has_length_m(), in.length_m(), where, "length_m", "m");
+  t.reservoir_width = require_positive(in.has_reservoir_width_m(), in.reservoir_width_m(), where,
+                                       "reservoir_width_m", "m");
+  t.reservoir_spacing = require_positive(in.has_reservoir_spacing_m(), in.reservoir_spacing_m(),
+                                         where, "reservoir_spacing_m", "m");
+  t.duct_height =
+      require_positive(in.has_duct_height_m(), in.duct_height_m(), where, "duct_height_m", "m");
+  t.duct_centre_z = require_non_negative(in.has_duct_centre_z_m(), in.duct_centre_z_m(), where,
+                                         "duct_centre_z_m", "m");
+  t.fluid_height = require_non_negative(in.has_fluid_height_m(), in.fluid_height_m(), where,
+                                        "fluid_height_m", "m");
+  t.fluid_density = require_positive(in.has_fluid_density_kg_m3(), in.fluid_density_kg_m3(), where,
+                                     "fluid_density_kg_m3", "kg/m^3");
+  t.damping_ratio =
+      require_non_negative(in.has_damping_ratio(), in.damping_ratio(), where, "damping_ratio", "");
+  SAS_THROW_UNLESS(t.reservoir_spacing > t.reservoir_width, where, ": reservoir_spacing_m (",
+                   t.reservoir_spacing, ") must exceed reservoir_width_m (", t.reservoir_width,
+                   "): the reservoirs would overlap");
+  const double breadth = t.reservoir_spacing + t.reservoir_width;
+  SAS_THROW_UNLESS(breadth <= ship.beam, where,
+                   ": the tank is wider than the ship: reservoir_spacing_m + reservoir_width_m = ",
+                   breadth, " m exceeds particulars.beam_m ", ship.beam, " m");
+  SAS_THROW_UNLESS(t.duct_centre_z >= 0.5 * t.duct_height, where, ": duct_centre_z_m ",
+                   t.duct_centre_z, " m puts the duct below the baseline (duct_height_m ",
+                   t.duct_height, " m)");
+  SAS_THROW_UNLESS(
+      t.fluid_height == 0.0 || t.fluid_height > 0.5 * t.duct_height, where, ": fluid_height_m ",
+      t.fluid_height,
+      " m leaves the duct partly empty: give 0 (empty) or more than duct_height_m / 2 (",
+      0.5 * t.duct_height, " m)");
+  SAS_THROW_UNLESS(t.duct_centre_z + t.fluid_height < ship.depth, where, ": fluid_height_m ",
+                   t.fluid_height, " m above duct_centre_z_m ", t.duct_centre_z,
+                   " m reaches above particulars.depth_m ", ship.depth, " m");
+  return t;
+}
+
+hull::FinStabilisers convert_fins(const pb::FinStabilisers& in, const hull::Particulars& ship,
+                                  const std::string& where) {
+  hull::FinStabilisers f;
+  f.area = require_positive(in.has_area_m2(), in.area_m2(), where, "area_m2", "m^2");
+  f.lift_slope = require_positive(in.has_lift_slope_per_rad(), in.lift_slope_per_rad(), where,
+                                  "lift_slope_per_rad", "1/rad");
+  f.arm = require_positive(in.has_arm_m(), in.arm_m(), where, "arm_m", "m");
+  SAS_THROW_UNLESS(f.arm <= ship.beam, where, ": arm_m ", f.arm, " m exceeds particulars.beam_m ",
+                   ship.beam, " m");
+  const double angle_deg =
+      require_positive(in.has_max_angle_deg(), in.max_angle_deg(), where, "max_angle_deg", "deg");
+  SAS_THROW_UNLESS(angle_deg <= 45.0, where, ": max_angle_deg must be <= 45 deg, got ", angle_deg);
+  f.max_angle = deg_to_rad(angle_deg);
+  f.max_rate = deg_to_rad(require_positive(in.has_max_rate_deg_s(), in.max_rate_deg_s(), where,
+                                           "max_rate_deg_s", "deg/s"));
+  f.roll_rate_gain = require_non_negative(in.has_roll_rate_gain_s(), in.roll_rate_gain_s(), where,
+                                          "roll_rate_gain_s", "s");
+  f.servo_time_constant =
+      require_positive(in.has_servo_time_constant_s(), in.servo_time_constant_s(), where,
+                       "servo_time_constant_s", "s");
+  return f;
 }
 
 }  // namespace
@@ -295,9 +376,18 @@ hull::Vessel load_vessel_from_text(const std::string& text, const std::string& s
     }
     loadings.push_back(std::move(lc));
   }
+  hull::RollStabiliserConfig stabilisers;
+  if (config.has_stabilisers()) {
+    const pb::RollStabilisers& st = config.stabilisers();
+    if (st.has_u_tube_tank())
+      stabilisers.u_tube_tank =
+          convert_tank(st.u_tube_tank(), particulars, source + ": stabilisers.u_tube_tank");
+    if (st.has_fins())
+      stabilisers.fins = convert_fins(st.fins(), particulars, source + ": stabilisers.fins");
+  }
   return hull::Vessel{
-      config.name(),       config.description(),    particulars, water, std::move(keels),
-      std::move(loadings), std::move(hull_geometry)};
+      config.name(),       config.description(),     particulars,           water, std::move(keels),
+      std::move(loadings), std::move(hull_geometry), std::move(stabilisers)};
 }
 
 hull::Vessel load_vessel(const std::string& path) {

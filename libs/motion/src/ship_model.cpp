@@ -91,6 +91,23 @@ ShipModel::ShipModel(HullPressureModel pressure, const ShipModelSpec& spec,
       SAS_THROW_UNLESS(all_finite(ir.added_mass_change[k]) && all_finite(ir.damping_change[k]),
                        "ship model: an instantaneous-surface coefficient change is not finite");
   }
+  if (const std::optional<UTubeTankCoefficients>& tank = spec.stabilisers.tank;
+      tank && !tank->empty()) {
+    SAS_THROW_UNLESS(ir.immersion.empty(),
+                     "ship model: the U-tube tank cannot be combined with coefficients about the "
+                     "instantaneous surface");
+    SAS_THROW_UNLESS(tank->a_tt > 0.0 && tank->c_tt > 0.0 && tank->b_tt >= 0.0 &&
+                         std::isfinite(tank->a_tr) && std::isfinite(tank->c_tr),
+                     "ship model: the U-tube tank's coefficients are not valid");
+    // The tank's fluid cannot carry more roll inertia than the ship: 1 - g k > 0 in couple_tank.
+    for (std::size_t k = 0; k < std::max<std::size_t>(1, h.heels.size()); ++k) {
+      const double g = h.heels.empty() ? inverse_inertia_(3, 3) : heeled_inverse_inertia_[k](3, 3);
+      const double coupled = g * tank->a_tr * tank->a_tr / tank->a_tt;
+      SAS_THROW_UNLESS(coupled < 0.9, "ship model: the U-tube tank's inertia coupling a_tr^2/a_tt ",
+                       tank->a_tr * tank->a_tr / tank->a_tt,
+                       " kg m^2 is not small against the roll inertia ", 1.0 / g, " kg m^2");
+    }
+  }
   const double omega = 2.0 * kPi / spec.restraint.period;
   for (int j : {0, 1, 5}) {
     spring_[j] = inertia(j, j) * omega * omega;
@@ -170,6 +187,19 @@ Vector6d ShipModel::acceleration(const Vector6d& eta, const Vector6d& rate,
   const Matrix6d& i0 = heeled_inverse_inertia_[k];
   const Matrix6d& i1 = heeled_inverse_inertia_[k + 1];
   return (i0 + f * (i1 - i0)) * force;
+}
+
+Vector6d ShipModel::roll_moment_response(const Vector6d& eta) const noexcept {
+  const std::vector<double>& heels = spec_.heeled.heels;
+  if (heels.empty()) return inverse_inertia_.col(3);
+  // As in acceleration(): linear in roll between the tabulated heels.
+  const double roll = std::clamp(eta[3], heels.front(), heels.back());
+  std::size_t k = 0;
+  while (k + 2 < heels.size() && roll > heels[k + 1]) ++k;
+  const double f = (roll - heels[k]) / (heels[k + 1] - heels[k]);
+  const Matrix6d& i0 = heeled_inverse_inertia_[k];
+  const Matrix6d& i1 = heeled_inverse_inertia_[k + 1];
+  return i0.col(3) + f * (i1.col(3) - i0.col(3));
 }
 
 Vector6d ShipModel::instantaneous_acceleration(std::span<const double> station_immersion,

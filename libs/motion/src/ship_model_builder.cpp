@@ -134,6 +134,20 @@ ShipModel build_ship_model(const hull::Vessel& vessel, const hull::ResolvedLoadi
   spec.viscous = options.viscous;
   spec.restraint = options.restraint;
   spec.ramp_duration = options.ramp_duration;
+  const hull::RollStabiliserConfig& stabilisers = vessel.stabilisers;
+  if (options.u_tube_tank && stabilisers.u_tube_tank) {
+    const hull::UTubeTank& tank = *stabilisers.u_tube_tank;
+    const double breadth = tank.reservoir_spacing + tank.reservoir_width;
+    SAS_THROW_UNLESS(breadth <= vessel.particulars.beam,
+                     "ship model: the U-tube tank is wider than the ship: reservoir_spacing + "
+                     "reservoir_width = ",
+                     breadth, " m exceeds the beam ", vessel.particulars.beam, " m");
+    spec.stabilisers.tank =
+        u_tube_tank_coefficients(tank, draught, vessel.water.gravity, "ship model");
+  }
+  if (options.fins && stabilisers.fins)
+    spec.stabilisers.fins =
+        fin_coefficients(*stabilisers.fins, vessel.water.density, track.speed, "ship model");
 
   HullPressureModel pressure(vessel.hull, draught, vessel.water, std::move(waves),
                              options.pressure);

@@ -45,7 +45,10 @@ void SimulationOptions::validate() const {
                    time_step, " s needs more than 1e9 steps");
   SAS_THROW_UNLESS(std::isfinite(output_interval) && output_interval > 0.0,
                    "simulation: output_interval must be > 0 s, got ", output_interval);
-  SAS_THROW_UNLESS(initial_position.allFinite() && initial_velocity.allFinite(),
+  SAS_THROW_UNLESS(initial_position.allFinite() && initial_velocity.allFinite() &&
+                       std::isfinite(initial_stabilisers.tank_angle) &&
+                       std::isfinite(initial_stabilisers.tank_rate) &&
+                       std::isfinite(initial_stabilisers.fin_angle),
                    "simulation: the initial state is not finite");
   SAS_THROW_UNLESS(std::isfinite(capsize_roll) && capsize_roll > 0.0,
                    "simulation: capsize_roll must be > 0 rad, got ", capsize_roll);
@@ -77,27 +80,45 @@ SimulationResult simulate(const ShipModel& model, const SimulationOptions& optio
     memory.emplace(*model.retardation(), dt);
     memory->push(options.initial_velocity);
   }
+  // The stabilisers' states (tank angle and rate, fin angle) ride along after the ship's 12;
+  // without stabilisers they stay 0 and the ship's numbers are those of the bare hull.
+  const RollStabilisers& stabilisers = model.spec().stabilisers;
+  const UTubeTankCoefficients* tank =
+      stabilisers.tank && !stabilisers.tank->empty() ? &*stabilisers.tank : nullptr;
+  const FinCoefficients* fins = stabilisers.fins ? &*stabilisers.fins : nullptr;
   double step_start = 0.0;
-  using State = Eigen::Matrix<double, 12, 1>;
+  using State = Eigen::Matrix<double, 15, 1>;
   const auto derivative = [&](double t, const State& y) {
     State d;
-    d.head<6>() = y.tail<6>();
-    const Vector6d radiation =
-        memory ? Vector6d(-memory->convolution_at((t - step_start) / dt, y.tail<6>()))
-               : Vector6d::Zero();
-    d.tail<6>() = model.acceleration(y.head<6>(), y.tail<6>(), rotors_at(t), radiation);
+    const Vector6d rate = y.segment<6>(6);
+    d.head<6>() = rate;
+    Vector6d extra =
+        memory ? Vector6d(-memory->convolution_at((t - step_start) / dt, rate)) : Vector6d::Zero();
+    const StabiliserState s{y[12], y[13], y[14]};
+    if (fins) extra[3] += fin_moment(*fins, s.fin_angle, rate[3]);
+    Vector6d acceleration = model.acceleration(y.head<6>(), rate, rotors_at(t), extra);
+    d[13] = tank
+                ? couple_tank(*tank, y[3], s, model.roll_moment_response(y.head<6>()), acceleration)
+                : 0.0;
+    d.segment<6>(6) = acceleration;
+    d[12] = y[13];
+    d[14] = fins ? fin_angle_rate(*fins, s.fin_angle, rate[3]) : 0.0;
     return d;
   };
   const std::size_t total_steps = static_cast<std::size_t>(std::ceil(options.duration / dt - 1e-9));
   const std::size_t every = steps_per_sample(options);
   State y;
-  y << options.initial_position, options.initial_velocity;
+  const StabiliserState& s0 = options.initial_stabilisers;
+  y << options.initial_position, options.initial_velocity, s0.tank_angle, s0.tank_rate,
+      s0.fin_angle;
 
   const auto record = [&](double t) {
     TimeSample s;
     s.time = t;
     s.position = y.head<6>();
-    s.velocity = y.tail<6>();
+    s.velocity = y.segment<6>(6);
+    s.stabilisers = {y[12], y[13], y[14]};
+    if (fins) s.stabiliser_roll_moment = fin_moment(*fins, y[14], y[9]);
     const auto& r = rotors_at(t);
     s.wave_at_midship = model.pressure().elevation(0.0, 0.0, r);
     s.loads = model.loads(s.position, r);
@@ -108,7 +129,7 @@ SimulationResult simulate(const ShipModel& model, const SimulationOptions& optio
     const double t = static_cast<double>(step) * dt;
     step_start = t;
     y = rk4_step(y, t, dt, derivative);
-    if (memory) memory->push(y.tail<6>());
+    if (memory) memory->push(y.segment<6>(6));
     result.steps = step + 1;
     result.end_time = static_cast<double>(step + 1) * dt;
     if (!y.allFinite()) {

@@ -13,6 +13,27 @@ VesselRollDamping vessel_roll_damping(const hull::Vessel& vessel,
                                       const RollDampingRequest& request) {
   SAS_THROW_UNLESS(std::isfinite(request.multiplier) && request.multiplier >= 0.0,
                    "roll damping: multiplier must be >= 0, got ", request.multiplier);
+  // A measured damping in the loading (sas decay --write-loading) replaces the estimate.
+  const hull::LoadingCondition* config = nullptr;
+  for (const hull::LoadingCondition& c : vessel.loading_conditions)
+    if (c.name == loading.name) config = &c;
+  if (config && config->measured_roll_damping) {
+    SAS_THROW_UNLESS(std::isfinite(request.roll_frequency) && request.roll_frequency > 0.0 &&
+                         std::isfinite(request.roll_amplitude) && request.roll_amplitude > 0.0,
+                     "roll damping: roll_frequency and roll_amplitude must be > 0, got ",
+                     request.roll_frequency, " rad/s and ", request.roll_amplitude, " rad");
+    const damping::LinearQuadraticDamping measured = damping::scaled(
+        {config->measured_roll_damping->linear, config->measured_roll_damping->quadratic},
+        request.multiplier);
+    VesselRollDamping out;
+    out.measured = true;
+    out.equivalent_linear = damping::harmonic_equivalent_damping(measured, request.roll_frequency,
+                                                                 request.roll_amplitude);
+    out.damping = request.form == RollDampingForm::kLinearQuadratic
+                      ? RollViscousDamping{measured.linear, measured.quadratic}
+                      : RollViscousDamping{out.equivalent_linear, 0.0};
+    return out;
+  }
   parametric::IkedaRollDampingRequest in;
   in.roll_frequency = request.roll_frequency;
   in.roll_amplitude = request.roll_amplitude;

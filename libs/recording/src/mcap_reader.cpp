@@ -5,6 +5,7 @@
 #include <map>
 #include <queue>
 #include <set>
+#include <streambuf>
 
 #include "mcap_serialization.h"
 #include "sas/core/check.h"
@@ -40,6 +41,42 @@ std::string opcode_name(std::uint8_t opcode) {
   return found != names.end() ? found->second
                               : sas::detail::concat("unknown (opcode ", unsigned{opcode}, ")");
 }
+
+// A read-only, seekable stream buffer over bytes in memory (std::ispanstream is C++23).
+class MemoryBuffer : public std::streambuf {
+ public:
+  explicit MemoryBuffer(const std::string& bytes) {
+    char* begin = const_cast<char*>(bytes.data());  // never written: no put area
+    setg(begin, begin, begin + bytes.size());
+  }
+
+ protected:
+  pos_type seekoff(off_type offset, std::ios_base::seekdir way, std::ios_base::openmode) override {
+    const off_type base = way == std::ios_base::beg   ? 0
+                          : way == std::ios_base::cur ? gptr() - eback()
+                                                      : egptr() - eback();
+    return seekpos(pos_type(base + offset), std::ios_base::in);
+  }
+  pos_type seekpos(pos_type position, std::ios_base::openmode) override {
+    const off_type at = position;
+    if (at < 0 || at > egptr() - eback()) return pos_type(off_type(-1));
+    setg(eback(), eback() + at, egptr());
+    return position;
+  }
+};
+
+// An istream that owns its MemoryBuffer.
+class MemoryStream : public std::istream {
+ public:
+  explicit MemoryStream(std::shared_ptr<const std::string> bytes)
+      : std::istream(nullptr), bytes_(std::move(bytes)), buffer_(*bytes_) {
+    rdbuf(&buffer_);
+  }
+
+ private:
+  std::shared_ptr<const std::string> bytes_;
+  MemoryBuffer buffer_;
+};
 
 // Reads `length` bytes at `offset`; the caller has checked that they lie inside the file.
 std::string read_at(std::istream& in, const std::string& label, std::uint64_t offset,
@@ -150,7 +187,8 @@ void check_message_length(const RecordView& record, const std::string& label) {
 struct McapReader::Opening {
   McapReader& reader;
   McapReadOptions options;
-  std::ifstream in;
+  std::unique_ptr<std::istream> stream;
+  std::istream& in;
   const std::string& label;
   // From the Footer, when the file ends with one.
   bool has_footer = false;
@@ -165,7 +203,7 @@ struct McapReader::Opening {
   std::vector<McapChunkIndex> computed_chunks;
 
   Opening(McapReader& r, McapReadOptions o)
-      : reader(r), options(o), in(r.path_, std::ios::binary), label(r.label_) {}
+      : reader(r), options(o), stream(r.open_stream()), in(*stream), label(r.label_) {}
 
   void check_magic() {
     if (!in) throw InputError(sas::detail::concat(label, ": cannot open the recording"));
@@ -446,6 +484,25 @@ struct McapReader::Opening {
 
 McapReader::McapReader(const std::filesystem::path& path, McapReadOptions options)
     : path_(path), label_(path.string()) {
+  open(options);
+}
+
+McapReader::McapReader(std::shared_ptr<const std::string> bytes, const std::string& label)
+    : bytes_(std::move(bytes)), label_(label) {}
+
+McapReader McapReader::from_bytes(std::string bytes, const std::string& label,
+                                  McapReadOptions options) {
+  McapReader reader(std::make_shared<const std::string>(std::move(bytes)), label);
+  reader.open(options);
+  return reader;
+}
+
+std::unique_ptr<std::istream> McapReader::open_stream() const {
+  if (bytes_) return std::make_unique<MemoryStream>(bytes_);
+  return std::make_unique<std::ifstream>(path_, std::ios::binary);
+}
+
+void McapReader::open(McapReadOptions options) {
   Opening opening(*this, options);
   opening.check_magic();
   opening.read_footer();
@@ -636,7 +693,8 @@ void McapReader::for_each_message(const std::function<void(const McapMessage&)>&
     return a.position > b.position;
   };
   std::priority_queue<Pending, std::vector<Pending>, decltype(later)> pending(later);
-  std::ifstream in(path_, std::ios::binary);
+  const std::unique_ptr<std::istream> stream = open_stream();
+  std::istream& in = *stream;
   if (!in) throw InputError(sas::detail::concat(label_, ": cannot open the recording"));
   std::size_t next = 0;
   while (next < sources.size() || !pending.empty()) {

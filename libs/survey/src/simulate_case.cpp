@@ -40,6 +40,8 @@ CaseOutcome simulate_case(const CaseContext& context,
   model_options.cummins = settings.model.cummins;
   model_options.heeled_coefficients = settings.model.heeled_coefficients;
   model_options.instantaneous_coefficients = settings.model.instantaneous_coefficients;
+  model_options.u_tube_tank = settings.model.u_tube_tank;
+  model_options.fins = settings.model.fins;
   model_options.pressure.froude_krylov = settings.model.linear_froude_krylov
                                              ? motion::FroudeKrylovModel::kLinear
                                              : motion::FroudeKrylovModel::kNonlinear;

@@ -50,7 +50,11 @@ ParticipantPtr create_or_throw(std::uint32_t domain_id, const dds::DomainPartici
   if (participant == nullptr) {
     throw std::runtime_error("DDS: could not create participant \"" +
                              std::string(qos.name().c_str()) + "\" in domain " +
-                             std::to_string(domain_id));
+                             std::to_string(domain_id) +
+                             (has_security(qos) ? " (DDS Security refused its credentials, "
+                                                  "governance or permissions: see the Fast DDS "
+                                                  "log)"
+                                                : ""));
   }
   return ParticipantPtr(participant);
 }
@@ -59,6 +63,12 @@ ParticipantPtr create_or_throw(std::uint32_t domain_id, const dds::DomainPartici
 
 ParticipantPtr make_participant(std::uint32_t domain_id, Transport transport,
                                 const std::string& name) {
+  return make_participant(domain_id, transport, name, std::nullopt);
+}
+
+ParticipantPtr make_participant(std::uint32_t domain_id, Transport transport,
+                                const std::string& name,
+                                const std::optional<SecurityOptions>& security) {
   SAS_THROW_UNLESS(domain_id <= kMaxDomainId, "DDS: domain id must be 0..", kMaxDomainId, ", got ",
                    domain_id);
   // Built from scratch, never from the factory default: a loaded XML profile must not leak in.
@@ -81,6 +91,7 @@ ParticipantPtr make_participant(std::uint32_t domain_id, Transport transport,
     qos.wire_protocol().builtin.metatrafficUnicastLocatorList.push_back(locator);
     qos.wire_protocol().default_unicast_locator_list.push_back(locator);
   }
+  if (security) apply_security(*security, qos);
   return create_or_throw(domain_id, qos);
 }
 
@@ -98,6 +109,12 @@ void load_xml_profiles(const std::string& file, const std::string& participant_p
 
 ParticipantPtr make_participant_from_profile(std::uint32_t domain_id,
                                              const std::string& participant_profile) {
+  return make_participant_from_profile(domain_id, participant_profile, std::nullopt);
+}
+
+ParticipantPtr make_participant_from_profile(std::uint32_t domain_id,
+                                             const std::string& participant_profile,
+                                             const std::optional<SecurityOptions>& security) {
   SAS_THROW_UNLESS(domain_id <= kMaxDomainId, "DDS: domain id must be 0..", kMaxDomainId, ", got ",
                    domain_id);
   auto* factory = dds::DomainParticipantFactory::get_instance();
@@ -107,6 +124,7 @@ ParticipantPtr make_participant_from_profile(std::uint32_t domain_id,
     throw std::runtime_error("DDS: participant profile \"" + participant_profile +
                              "\" is not loaded");
   }
+  if (security) apply_security(*security, qos);
   ParticipantPtr participant = create_or_throw(domain_id, qos);
   // The profile applied when the participant carries its name.
   if (participant->get_qos().name() != qos.name()) {

@@ -129,9 +129,9 @@ fdds::DataReader* make_reader(fdds::Subscriber& subscriber, fdds::Topic* topic,
 DdsNode::DdsNode(const DdsNodeOptions& options) : impl_(std::make_unique<Impl>()) {
   participant_ = options.participant_profile.empty()
                      ? dds_common::make_participant(options.domain_id, options.transport,
-                                                    options.participant_name)
-                     : dds_common::make_participant_from_profile(options.domain_id,
-                                                                 options.participant_profile);
+                                                    options.participant_name, options.security)
+                     : dds_common::make_participant_from_profile(
+                           options.domain_id, options.participant_profile, options.security);
   fdds::DomainParticipant& participant = *participant_;
   impl_->nav_deadline_s = options.nav_deadline_s;
   impl_->publisher = participant.create_publisher(fdds::PUBLISHER_QOS_DEFAULT);

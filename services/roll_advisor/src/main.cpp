@@ -7,6 +7,7 @@
 #include <CLI/CLI.hpp>
 
 #include <cerrno>
+#include <chrono>
 #include <cstdio>
 #include <ctime>
 #include <exception>
@@ -17,65 +18,26 @@
 #include "sas/core/check.h"
 #include "sas/dds_common/participant_factory.h"
 #include "sas/roll_advisor/dds_node.h"
+#include "sas/roll_advisor/durable_state_recorder.h"
 #include "sas/roll_advisor/roll_advisor.h"
 #include "sas/roll_advisor/service_config.h"
 #ifdef SAS_HAVE_RISK
-#include "sas/hull/loading.h"
-#include "sas/io/hydro_database_file.h"
-#include "sas/io/vessel_loader.h"
-#include "sas/risk/assessed_ship.h"
 #include "sas/roll_advisor/risk_alert_logic.h"
-#include "sas/roll_advisor/risk_engine_evaluator.h"
-#include "sas/strip/hydro_database.h"
+#include "sas/roll_advisor/risk_wiring.h"
 #endif
 
 namespace {
 
 using namespace sas::roll_advisor;
 
-// Stands in when there is no risk model (libs/risk not built, or no hydro_database_path): every
-// evaluation fails with this text, so health reports the service as failed instead of
-// publishing made-up risks.
+// Stands in when libs/risk is not built: every evaluation fails with this text, so health
+// reports the service as failed instead of publishing made-up risks.
 class UnwiredEvaluator final : public RiskEvaluator {
  public:
   std::optional<EvaluationResult> evaluate(const EvaluationInputs&, std::stop_token) override {
-    throw std::runtime_error(
-        "no risk evaluator (libs/risk not built, or no hydro_database_path configured)");
+    throw std::runtime_error("no risk evaluator (libs/risk not built)");
   }
 };
-
-#ifdef SAS_HAVE_RISK
-// The ship the evaluator assesses: the vessel in its initial loading with the hydrodynamic
-// database of hydro_database_path (checked against the vessel, loading and fingerprint).
-// Heap-allocated and never moved: AssessedShip keeps references into it.
-struct RiskModel {
-  explicit RiskModel(sas::hull::Vessel loaded) : vessel(std::move(loaded)) {}
-  sas::hull::Vessel vessel;
-  sas::hull::ResolvedLoading loading;
-  sas::strip::HydroDatabase database;
-  std::unique_ptr<sas::risk::AssessedShip> ship;
-};
-
-std::unique_ptr<RiskModel> load_risk_model(const ServiceConfig& config) {
-  auto model = std::make_unique<RiskModel>(sas::io::load_vessel(config.vessel_path.string()));
-  const sas::hull::LoadingCondition& condition =
-      model->vessel.loading(config.initial_loading_condition);
-  model->loading = sas::hull::resolve_loading(model->vessel, condition);
-  SAS_THROW_UNLESS(condition.roll_radius_of_gyration && condition.pitch_radius_of_gyration &&
-                       condition.yaw_radius_of_gyration,
-                   "hydro_database_path: loading condition ", config.initial_loading_condition,
-                   " needs roll, pitch and yaw radii of gyration");
-  const std::string fingerprint = sas::strip::hydro_fingerprint(
-      model->vessel.hull, model->loading, *condition.roll_radius_of_gyration,
-      *condition.pitch_radius_of_gyration, *condition.yaw_radius_of_gyration);
-  model->database =
-      sas::io::read_hydro_database_for(config.hydro_database_path.string(), model->vessel.name,
-                                       config.initial_loading_condition, fingerprint);
-  model->ship = std::make_unique<sas::risk::AssessedShip>(model->vessel, model->loading, condition,
-                                                          model->database);
-  return model;
-}
-#endif
 
 // Waits for SIGTERM or SIGINT, or `run_for_s` seconds when > 0. Returns the signal, 0 on timeout.
 int wait_for_signal(const sigset_t& signals, double run_for_s) {
@@ -94,7 +56,24 @@ int wait_for_signal(const sigset_t& signals, double run_for_s) {
   }
 }
 
+// Waits for the first rt/sys/clock message; false when SIGTERM or SIGINT came first.
+bool wait_for_dds_clock(const DdsClock& clock, const sigset_t& signals) {
+  const timespec poll{0, 0};
+  while (!clock.wait_for_first(std::chrono::milliseconds(100))) {
+    if (sigtimedwait(&signals, nullptr, &poll) > 0) return false;
+  }
+  return true;
+}
+
 }  // namespace
+
+// Stops the durable-state writer when main() leaves early (it reads the advisor).
+struct DurableStopper {
+  DurableStateRecorder* recorder;
+  ~DurableStopper() {
+    if (recorder != nullptr) recorder->stop();
+  }
+};
 
 int main(int argc, char** argv) {
   CLI::App app{"roll_advisor: onboard parametric-roll advisor (DDS service)"};
@@ -105,6 +84,7 @@ int main(int argc, char** argv) {
   std::string transport_override;
   double run_for_s = 0.0;
   bool check_only = false;
+  std::string clock_kind = "system";
   app.add_option("--config", config_file, "service configuration (protobuf text)")->required();
   app.add_option("--qos", qos_file,
                  "Fast DDS XML profile file (overrides dds.qos_profile_file of the config)");
@@ -114,6 +94,9 @@ int main(int argc, char** argv) {
   app.add_option("--transport", transport_override, "shm | udp-loopback (overrides dds.transport)");
   app.add_option("--run-for-s", run_for_s, "stop after this many seconds (tests)");
   app.add_flag("--check", check_only, "load and check the configuration and profiles, then exit");
+  app.add_option("--clock", clock_kind,
+                 "system | dds: read time only from rt/sys/clock (sas replay's simulated clock)")
+      ->check(CLI::IsMember({"system", "dds"}));
   CLI11_PARSE(app, argc, argv);
 
   // SIGTERM and SIGINT are taken by sigwait in this thread only: block them before any thread.
@@ -130,6 +113,7 @@ int main(int argc, char** argv) {
     options.participant_name = config.service_name;
     options.domain_id = config.domain_id;
     options.nav_deadline_s = config.nav_deadline_s;
+    options.security = config.security;  // DDS Security when the config has dds.security
     if (!transport_override.empty()) {
       const sas::dds_common::Transport transport =
           sas::dds_common::parse_transport(transport_override);
@@ -171,37 +155,57 @@ int main(int argc, char** argv) {
     UnwiredEvaluator unwired;
     RiskEvaluator* evaluator = &unwired;
 #ifdef SAS_HAVE_RISK
-    std::unique_ptr<RiskModel> model;
-    std::unique_ptr<RiskEngineEvaluator> engine;
-    if (!config.hydro_database_path.empty()) {
-      model = load_risk_model(config);
-      engine =
-          std::make_unique<RiskEngineEvaluator>(*model->ship, config.initial_loading_condition);
-      evaluator = engine.get();
-      spdlog::info("risk evaluation: {} in {} with {}", config.vessel_path.filename().string(),
-                   config.initial_loading_condition, config.hydro_database_path.string());
-    } else {
-      spdlog::warn("no hydro_database_path configured: the risk is not evaluated");
-    }
+    // The ship model is built in the background (database from the file or the cache); until
+    // it is ready health says starting, with what is being built.
+    const std::unique_ptr<RiskWiring> risk = wire_risk(config);
+    evaluator = risk->evaluator;
+    spdlog::info("risk evaluation: {} in {}, database {}", config.vessel_path.filename().string(),
+                 config.initial_loading_condition,
+                 config.hydro_database_path.empty() ? std::string("from the sas cache")
+                                                    : config.hydro_database_path.string());
 #endif
     DdsNode node(options);
+    // --clock dds: the first simulated time is awaited before the advisor reads any time.
+    std::unique_ptr<DdsClock> dds_clock;
+    if (clock_kind == "dds") {
+      dds_clock = std::make_unique<DdsClock>(node.participant());
+      spdlog::info("{}: waiting for the simulated clock on {}", config.service_name,
+                   kSimClockTopic);
+      if (!wait_for_dds_clock(*dds_clock, signals)) return 0;
+    }
+    const Clock& service_clock = dds_clock ? static_cast<const Clock&>(*dds_clock) : clock;
 #ifdef SAS_HAVE_RISK
-    RiskAlertLogic alert_logic;  // libs/risk's bridge alert management
+    RiskAlertLogic alert_logic(risk->alert_settings);  // libs/risk's bridge alert management
     AlertLogic* alerts = &alert_logic;
 #else
     AlertLogic* alerts = nullptr;
 #endif
-    RollAdvisor advisor(settings_from(config), clock, *evaluator, node, node, alerts);
+    // Durable state: alerts pass through the recorder on their way to DDS; the last inputs and
+    // alerts come back before any input is read.
+    std::unique_ptr<DurableStateRecorder> durable;
+    AlertSink* alert_sink = &node;
+    if (!config.durable_state_path.empty()) {
+      durable = std::make_unique<DurableStateRecorder>(
+          config.durable_state_path, config.durable_state_min_write_interval_s, node);
+      alert_sink = durable.get();
+    }
+    RollAdvisor advisor(settings_from(config), service_clock, *evaluator, node, *alert_sink,
+                        alerts);
+    const DurableStopper durable_stopper{durable.get()};  // its writer never outlives advisor
+    if (durable) durable->restore_and_start(advisor);
     node.attach(advisor);
     advisor.start();
+    if (dds_clock) dds_clock->on_health_request([&advisor] { advisor.publish_health_now(); });
     spdlog::info("{}: running in DDS domain {} ({})", config.service_name, config.domain_id,
                  options.participant_profile.empty() ? sas::dds_common::to_string(options.transport)
                                                      : options.participant_profile.c_str());
     const int signal_number = wait_for_signal(signals, run_for_s);
     spdlog::info("{}: stopping ({})", config.service_name,
                  signal_number == 0 ? "run time over" : strsignal(signal_number));
+    if (dds_clock) dds_clock->on_health_request(nullptr);
     node.detach();
     advisor.stop();
+    if (durable) durable->stop();  // the last state, after the last alert
     return 0;
   } catch (const sas::InputError& error) {
     spdlog::error("{}", error.what());

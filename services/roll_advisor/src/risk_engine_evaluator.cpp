@@ -41,12 +41,64 @@ risk::MeasuredSea measured_sea(const WaveSpectrum& spectrum) {
 
 RiskEngineEvaluator::RiskEngineEvaluator(const risk::AssessedShip& ship, std::string loading_name,
                                          RiskEngineSettings settings)
-    : ship_(ship), loading_name_(std::move(loading_name)), settings_(std::move(settings)) {
+    : ship_(&ship), loading_name_(std::move(loading_name)), settings_(std::move(settings)) {
   settings_.advice.validate();
+}
+
+RiskEngineEvaluator::RiskEngineEvaluator(ShipModelSource& source, RiskEngineSettings settings)
+    : source_(&source), settings_(std::move(settings)) {
+  settings_.advice.validate();
+  source_->set_on_change([this] {
+    std::lock_guard lock(ready_mutex_);
+    if (ready_) ready_();
+  });
+}
+
+RiskEngineEvaluator::~RiskEngineEvaluator() {
+  if (source_ != nullptr) source_->set_on_change({});
+}
+
+EvaluatorStatus RiskEngineEvaluator::status() const {
+  if (source_ == nullptr) return {};
+  const ShipModelSource::Status model = source_->status();
+  EvaluatorStatus out;
+  out.ready = model.ready;
+  out.failed = !model.ready && !model.failed.empty();  // the initial model could not be built
+  std::string reason;
+  const auto add = [&reason](const std::string& part) {
+    if (part.empty()) return;
+    if (!reason.empty()) reason += "; ";
+    reason += part;
+  };
+  add(model.failed.empty() ? "" : "no ship model: " + model.failed);
+  add(model.rejected);
+  add(model.building);
+  out.reason = reason;
+  return out;
+}
+
+void RiskEngineEvaluator::on_loading(const LoadingCondition& loading) {
+  if (source_ != nullptr) source_->request(loading);
+}
+
+void RiskEngineEvaluator::set_ready_callback(std::function<void()> ready) {
+  std::lock_guard lock(ready_mutex_);
+  ready_ = std::move(ready);
 }
 
 std::optional<EvaluationResult> RiskEngineEvaluator::evaluate(const EvaluationInputs& inputs,
                                                               std::stop_token stop) {
+  if (ship_ != nullptr) return evaluate_ship(*ship_, loading_name_, inputs, stop);
+  // The model is held for the whole evaluation: a rebuild meanwhile does not pull it away.
+  const std::shared_ptr<const ShipModel> model = source_->current();
+  if (!model) throw EvaluatorNotReady("no ship model yet: " + source_->status().building);
+  return evaluate_ship(*model->ship, model->config.name, inputs, stop);
+}
+
+std::optional<EvaluationResult> RiskEngineEvaluator::evaluate_ship(const risk::AssessedShip& ship,
+                                                                   const std::string& loading_name,
+                                                                   const EvaluationInputs& inputs,
+                                                                   std::stop_token stop) const {
   const risk::MeasuredSea sea = measured_sea(inputs.spectrum);
   const risk::ShipTrackOverWater track{inputs.nav.heading_rad, inputs.nav.speed_m_s()};
   const risk::AssessedCondition current{sea, track};
@@ -66,7 +118,7 @@ std::optional<EvaluationResult> RiskEngineEvaluator::evaluate(const EvaluationIn
   for (double offset : inputs.parameters.alternative_speed_offsets_m_s) {
     around.speed_offsets_kn.push_back(sas::m_s_to_kn(offset));
   }
-  std::vector<risk::Alternative> alternatives = risk::alternatives_around(ship_, track, around);
+  std::vector<risk::Alternative> alternatives = risk::alternatives_around(ship, track, around);
   std::vector<risk::AssessedCondition> conditions{current};
   for (const risk::Alternative& alternative : alternatives) {
     conditions.push_back({sea, alternative.track});
@@ -79,7 +131,7 @@ std::optional<EvaluationResult> RiskEngineEvaluator::evaluate(const EvaluationIn
   };
   std::vector<Job> jobs;
   for (std::size_t c = 0; c < conditions.size(); ++c) {
-    for (const risk::EnsembleJob& job : risk::plan_ensemble(ship_, conditions[c], ensemble)) {
+    for (const risk::EnsembleJob& job : risk::plan_ensemble(ship, conditions[c], ensemble)) {
       jobs.push_back({c, job});
     }
   }
@@ -118,17 +170,17 @@ std::optional<EvaluationResult> RiskEngineEvaluator::evaluate(const EvaluationIn
     assessed.push_back({alternatives[a], risk::collect_ensemble(conditions[a + 1], ensemble,
                                                                 std::move(members[a + 1]))});
   }
-  const risk::ScreeningWave wave = risk::screening_wave(ship_, sea);
+  const risk::ScreeningWave wave = risk::screening_wave(ship, sea);
   const risk::ParametricScreening screening =
-      risk::screen_parametric_roll(ship_, wave, current, ensemble.damping_amplitude);
+      risk::screen_parametric_roll(ship, wave, current, ensemble.damping_amplitude);
 
   EvaluationResult result;
   RollRisk& out = result.risk;
   out.condition.heading_rad = track.heading;
   out.condition.speed_m_s = track.speed;
-  out.condition.loading_name = loading_name_;
-  out.condition.gm_m = inputs.loading.gm_m;
-  out.condition.natural_roll_period_s = ship_.natural_roll_period();
+  out.condition.loading_name = loading_name;
+  out.condition.gm_m = ship.loading().gm;  // the ship assessed (a new one may be building)
+  out.condition.natural_roll_period_s = ship.natural_roll_period();
   out.condition.hs_m = inputs.spectrum.total_hs_m();
   out.condition.tp_s = sea.tp.value_or(kNaN);
   out.condition.wave_direction_from_rad = sea.direction_from;
@@ -143,14 +195,38 @@ std::optional<EvaluationResult> RiskEngineEvaluator::evaluate(const EvaluationIn
   out.time_to_onset_s = now.statistics.time_to_onset.value_or(kNaN);
   out.screening =
       screening.parametric_roll_conditions ? Screening::kSusceptible : Screening::kClear;
-  // Advice only when the current track is not safe: it recommends, it never steers.
+  // Advice only when the current track is not safe: it recommends, it never steers. Only
+  // tracks clear of the screening are candidates: the roll alert policy holds its warning on a
+  // screening finding, so a recommended track must clear it too.
   if (!risk::is_safe(now, settings_.advice)) {
+    std::vector<risk::AssessedAlternative> candidates;
+    for (std::size_t a = 0; a < assessed.size(); ++a) {
+      if (!risk::screen_parametric_roll(ship, wave, conditions[a + 1], ensemble.damping_amplitude)
+               .parametric_roll_conditions)
+        candidates.push_back(assessed[a]);
+    }
     if (const std::optional<risk::Advice> advice =
-            risk::choose_advice(assessed, settings_.advice)) {
+            risk::choose_advice(candidates, settings_.advice)) {
       out.recommendation = Recommendation{advice->alternative.track.heading,
                                           advice->alternative.track.speed, advice->max_roll_p95};
     }
   }
+  // Every evaluated track for the polar lookup's live cells.
+  const auto live_track = [](const risk::RollRisk& r, bool current_track) {
+    LiveTrack t;
+    t.heading_rad = r.condition.track.heading;
+    t.speed_m_s = r.condition.track.speed;
+    t.expected_max_roll_rad = r.statistics.expected_max_roll;
+    t.p95_max_roll_rad = r.statistics.max_roll_p95;
+    for (const risk::ThresholdRisk& threshold : r.statistics.thresholds) {
+      t.exceedance.push_back({threshold.threshold, threshold.exceedance.fraction});
+    }
+    t.current = current_track;
+    return t;
+  };
+  result.live.push_back(live_track(now, true));
+  for (const risk::AssessedAlternative& a : assessed)
+    result.live.push_back(live_track(a.risk, false));
   out.ensemble_size = static_cast<unsigned>(ensemble.members);
   out.alternatives_evaluated = static_cast<unsigned>(alternatives.size());
   return result;

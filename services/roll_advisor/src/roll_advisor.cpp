@@ -82,6 +82,8 @@ RollAdvisor::RollAdvisor(RollAdvisorSettings settings, const Clock& clock, RiskE
     store_.offer(loading, now);
   }
   last_health_ = std::chrono::steady_clock::now();
+  // A model that becomes ready (built in the background) is a reason to evaluate.
+  evaluator_.set_ready_callback([this] { on_evaluator_ready(); });
 }
 
 RollAdvisor::~RollAdvisor() { stop(); }
@@ -94,6 +96,7 @@ void RollAdvisor::start() {
 }
 
 void RollAdvisor::stop() {
+  evaluator_.set_ready_callback({});  // waits for a callback in progress
   {
     std::lock_guard lock(mutex_);
     if (stopped_) return;
@@ -139,14 +142,23 @@ bool RollAdvisor::on_wave_spectrum(const sas::dds::WaveSpectrumV1& sample) {
 bool RollAdvisor::on_loading(const sas::dds::LoadingConditionV1& sample) {
   Converted<LoadingCondition> converted = from_dds(sample);
   const TimeNs now = clock_.now();
-  std::lock_guard lock(mutex_);
+  std::unique_lock lock(mutex_);
   if (!converted) {
     store_.reject(Input::kLoading, converted.rejection, now);
     return false;
   }
   if (!store_.offer(*converted.value, now).empty()) return false;
   trigger_locked(!reference_ || !converted.value->same_condition(reference_->loading), now);
+  lock.unlock();
+  // The evaluator may build a ship model for it; the current one is used meanwhile.
+  guarded("loading", [&] { evaluator_.on_loading(*converted.value); });
   return true;
+}
+
+void RollAdvisor::on_evaluator_ready() {
+  const TimeNs now = clock_.now();
+  std::lock_guard lock(mutex_);
+  if (!stopped_) trigger_locked(true, now);
 }
 
 void RollAdvisor::on_alert_command(const sas::dds::AlertCommandV1& sample) {
@@ -211,6 +223,10 @@ void RollAdvisor::evaluation_loop(std::stop_token stop) {
     changed_.wait(lock, stop, [this] { return pending_; });
     if (stop.stop_requested() || stopped_) return;
     pending_ = false;
+    if (!evaluator_.status().ready) {  // its model is being built: the ready callback retriggers
+      deferred_ = true;
+      continue;
+    }
     std::optional<EvaluationInputs> inputs = store_.snapshot(clock_.now());
     if (!inputs) {  // an input went stale meanwhile: health says so; retry when complete
       deferred_ = true;
@@ -229,8 +245,11 @@ void RollAdvisor::evaluation_loop(std::stop_token stop) {
 
     std::optional<EvaluationResult> result;
     std::string failure;
+    bool not_ready = false;
     try {
       result = evaluator_.evaluate(*inputs, token);
+    } catch (const EvaluatorNotReady&) {
+      not_ready = true;
     } catch (const std::exception& error) {
       failure = error.what();
       if (failure.empty()) failure = "unknown error";
@@ -243,6 +262,11 @@ void RollAdvisor::evaluation_loop(std::stop_token stop) {
     running_ = false;
     busy_ += finished - busy_since_;
     const double elapsed_s = seconds(finished - began);
+    if (not_ready) {  // not a failure: evaluate again once the model is ready
+      ++cancelled_;
+      deferred_ = true;
+      continue;
+    }
     if (!failure.empty()) {
       ++failed_;
       last_failure_ = failure;
@@ -263,6 +287,8 @@ void RollAdvisor::evaluation_loop(std::stop_token stop) {
     risk.loading_stamp_ns = inputs->loading.stamp_ns;
     if (risk.computation_time_s == 0.0) risk.computation_time_s = elapsed_s;
     if (result->polar && result->polar->stamp_ns == 0) result->polar->stamp_ns = risk.stamp_ns;
+    if (result->polar && result->polar->source_risk_evaluation_id == 0 && !result->live.empty())
+      result->polar->source_risk_evaluation_id = risk.evaluation_id;  // its live cells
     lock.unlock();
 
     // Publish outside the lock: inputs keep flowing while DDS writes.
@@ -348,9 +374,17 @@ HealthReport RollAdvisor::health_locked(TimeNs now) const {
   }
   report.inputs.push_back(std::move(commands));
 
+  // The evaluator's own state: a model being built (not ready: starting, or degraded once a
+  // risk was published), a rejected loading or a rebuild under way (ready: degraded).
+  const EvaluatorStatus evaluator = evaluator_.status();
+  if (!evaluator.reason.empty()) {
+    add_reason(evaluator.reason);
+    if (evaluator.ready) degraded = true;
+  }
+  if (!evaluator.ready && completed_ > 0) degraded = true;
   // Failed until an evaluation completes again: no risk is being produced.
-  const bool failing = last_evaluation_failed_;
-  if (failing) add_reason("evaluation failed: " + last_failure_);
+  const bool failing = last_evaluation_failed_ || evaluator.failed;
+  if (last_evaluation_failed_) add_reason("evaluation failed: " + last_failure_);
   if (evaluation_deadline_misses_ > reported_deadline_misses_) {
     degraded = true;
     add_reason("evaluation slower than its budget");
@@ -359,7 +393,7 @@ HealthReport RollAdvisor::health_locked(TimeNs now) const {
     report.state = ServiceState::kStopping;
   } else if (failing) {
     report.state = ServiceState::kFailed;
-  } else if (missing) {
+  } else if (missing || !evaluator.ready) {
     report.state = completed_ == 0 ? ServiceState::kStarting : ServiceState::kDegraded;
   } else {
     report.state = degraded ? ServiceState::kDegraded : ServiceState::kOk;

@@ -76,6 +76,142 @@ LoadingCondition initial_loading(const std::string& origin, const fs::path& vess
   return {};
 }
 
+// A list of values each in [low, high], strictly ascending, times `factor`.
+std::vector<double> ascending(const std::string& origin, const std::string& field,
+                              const google::protobuf::RepeatedField<double>& values, double low,
+                              double high, const char* unit, double factor) {
+  std::vector<double> out;
+  for (double value : values) {
+    SAS_THROW_UNLESS(std::isfinite(value) && value >= low && value <= high, origin, ": ", field,
+                     " must be in [", low, ", ", high, "] ", unit, ", got ", value);
+    SAS_THROW_UNLESS(out.empty() || value * factor > out.back(), origin, ": ", field,
+                     " must ascend, got ", value, " after ", out.back() / factor);
+    out.push_back(value * factor);
+  }
+  return out;
+}
+
+void parse_hydro_cache(const pb::RollAdvisorConfig& message, const std::string& origin,
+                       const fs::path& base_dir, ServiceConfig& config) {
+  if (!message.has_hydro_cache()) return;
+  const pb::HydroCacheConfig& cache = message.hydro_cache();
+  HydroCacheSettings& out = config.hydro_cache;
+  if (!cache.directory().empty()) out.directory = resolve(base_dir, cache.directory());
+  out.omega_rad_s =
+      ascending(origin, "hydro_cache.omega_rad_s", cache.omega_rad_s(), 0.01, 20.0, "rad/s", 1.0);
+  out.speeds_m_s = ascending(origin, "hydro_cache.speeds_kn", cache.speeds_kn(), 0.0, 40.0, "kn",
+                             sas::kn_to_m_s(1.0));
+  out.headings_rad = ascending(origin, "hydro_cache.relative_headings_deg",
+                               cache.relative_headings_deg(), 0.0, 180.0, "deg", kPi / 180.0);
+  out.heels_rad =
+      ascending(origin, "hydro_cache.heels_deg", cache.heels_deg(), 0.0, 89.0, "deg", kPi / 180.0);
+  const bool none = out.omega_rad_s.empty() && out.speeds_m_s.empty() && out.headings_rad.empty() &&
+                    out.heels_rad.empty();
+  const bool all = !out.omega_rad_s.empty() && !out.speeds_m_s.empty() &&
+                   !out.headings_rad.empty() && !out.heels_rad.empty();
+  SAS_THROW_UNLESS(none || all, origin,
+                   ": hydro_cache: give all of omega_rad_s, speeds_kn, relative_headings_deg and "
+                   "heels_deg, or none (the simulator's grid)");
+  SAS_THROW_UNLESS(none || out.heels_rad.front() == 0.0, origin,
+                   ": hydro_cache.heels_deg must start at 0 deg, got ",
+                   out.heels_rad.empty() ? 0.0 : sas::rad_to_deg(out.heels_rad.front()));
+  out.build_threads =
+      static_cast<unsigned>(required(origin, "hydro_cache.build_threads", cache.has_build_threads(),
+                                     cache.build_threads(), 1, 64, ""));
+}
+
+void parse_polar(const pb::RollAdvisorConfig& message, const std::string& origin,
+                 ServiceConfig& config) {
+  if (config.polar_database_paths.empty() && !message.has_polar()) return;
+  SAS_THROW_UNLESS(message.has_polar(), origin,
+                   ": polar is missing (needed with polar_database_paths)");
+  const pb::PolarConfig& polar = message.polar();
+  PolarSettings out;
+  const double threshold_deg =
+      required(origin, "polar.roll_threshold_deg", polar.has_roll_threshold_deg(),
+               polar.roll_threshold_deg(), 1.0, 60.0, "deg");
+  out.roll_threshold_rad = sas::deg_to_rad(threshold_deg);
+  bool among = false;
+  for (double threshold : config.risk.roll_thresholds_rad)
+    among = among || std::abs(threshold - out.roll_threshold_rad) < 1e-9;
+  SAS_THROW_UNLESS(among, origin,
+                   ": polar.roll_threshold_deg must be one of "
+                   "risk.roll_thresholds_deg, got ",
+                   threshold_deg);
+  out.disagreement_tolerance_rad = sas::deg_to_rad(
+      required(origin, "polar.disagreement_tolerance_deg", polar.has_disagreement_tolerance_deg(),
+               polar.disagreement_tolerance_deg(), 0.0, 90.0, "deg"));
+  const double step_deg = required(origin, "polar.heading_step_deg", polar.has_heading_step_deg(),
+                                   polar.heading_step_deg(), 2.0, 90.0, "deg");
+  const double steps = 360.0 / step_deg;
+  SAS_THROW_UNLESS(std::abs(steps - std::round(steps)) < 1e-9, origin,
+                   ": polar.heading_step_deg must divide 360 deg, got ", step_deg);
+  out.heading_step_rad = sas::deg_to_rad(step_deg);
+  out.single_value_tolerance =
+      required(origin, "polar.single_value_tolerance", polar.has_single_value_tolerance(),
+               polar.single_value_tolerance(), 0.0, 0.5, "");
+  config.polar = out;
+}
+
+void parse_alerts(const pb::RollAdvisorConfig& message, const std::string& origin,
+                  ServiceConfig& config) {
+  if (!message.has_alerts()) return;
+  const pb::AlertConfig& alerts = message.alerts();
+  AlertLevelSettings& out = config.alerts;
+  const double warning = required(origin, "alerts.warning_roll_deg", alerts.has_warning_roll_deg(),
+                                  alerts.warning_roll_deg(), 1.0, 60.0, "deg");
+  const double alarm = required(origin, "alerts.alarm_roll_deg", alerts.has_alarm_roll_deg(),
+                                alerts.alarm_roll_deg(), 1.0, 60.0, "deg");
+  SAS_THROW_UNLESS(warning < alarm, origin,
+                   ": alerts.warning_roll_deg must be below "
+                   "alerts.alarm_roll_deg, got ",
+                   warning, " >= ", alarm);
+  out.warning_roll_rad = sas::deg_to_rad(warning);
+  out.alarm_roll_rad = sas::deg_to_rad(alarm);
+  out.alarm_probability =
+      required(origin, "alerts.alarm_probability", alerts.has_alarm_probability(),
+               alerts.alarm_probability(), 1e-6, 1.0, "");
+  out.assessments_to_lower = static_cast<unsigned>(
+      required(origin, "alerts.assessments_to_lower", alerts.has_assessments_to_lower(),
+               alerts.assessments_to_lower(), 1, 20, ""));
+}
+
+// dds.security: every credential file named and present (deploy/dds/security/).
+void parse_security(const pb::DdsConfig& dds, const std::string& origin, const fs::path& base_dir,
+                    ServiceConfig& config) {
+  if (!dds.has_security()) return;
+  const pb::DdsSecurityConfig& security = dds.security();
+  dds_common::SecurityOptions out;
+  const auto file = [&](const char* field, const std::string& value, fs::path& into) {
+    SAS_THROW_UNLESS(!value.empty(), origin, ": dds.security.", field, " is missing");
+    into = resolve(base_dir, value);
+    SAS_THROW_UNLESS(fs::is_regular_file(into), origin, ": dds.security.", field, ": no such file ",
+                     into.string());
+  };
+  file("identity_ca", security.identity_ca(), out.identity_ca);
+  file("identity_certificate", security.identity_certificate(), out.identity_certificate);
+  file("private_key", security.private_key(), out.private_key);
+  file("permissions_ca", security.permissions_ca(), out.permissions_ca);
+  file("governance", security.governance(), out.governance);
+  file("permissions", security.permissions(), out.permissions);
+  config.security = out;
+}
+
+// durable_state: a file in an existing folder, a bounded write rate.
+void parse_durable_state(const pb::RollAdvisorConfig& message, const std::string& origin,
+                         const fs::path& base_dir, ServiceConfig& config) {
+  if (!message.has_durable_state()) return;
+  const pb::DurableStateConfig& durable = message.durable_state();
+  SAS_THROW_UNLESS(!durable.path().empty(), origin, ": durable_state.path is missing");
+  config.durable_state_path = resolve(base_dir, durable.path());
+  SAS_THROW_UNLESS(fs::is_directory(config.durable_state_path.parent_path()), origin,
+                   ": durable_state.path: no such folder ",
+                   config.durable_state_path.parent_path().string());
+  config.durable_state_min_write_interval_s =
+      required(origin, "durable_state.min_write_interval_s", durable.has_min_write_interval_s(),
+               durable.min_write_interval_s(), 0.1, 3600.0, "s");
+}
+
 }  // namespace
 
 ServiceConfig load_service_config(const fs::path& file) {
@@ -214,6 +350,11 @@ ServiceConfig parse_service_config(const std::string& text, const std::string& o
     SAS_THROW_UNLESS(fs::is_regular_file(config.hydro_database_path), origin,
                      ": hydro_database_path: no such file ", config.hydro_database_path.string());
   }
+  parse_hydro_cache(message, origin, base_dir, config);
+  parse_polar(message, origin, config);
+  parse_alerts(message, origin, config);
+  parse_security(dds, origin, base_dir, config);
+  parse_durable_state(message, origin, base_dir, config);
   return config;
 }
 

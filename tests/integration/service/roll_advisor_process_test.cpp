@@ -1,7 +1,9 @@
 // The deployed pieces: the Fast DDS XML profiles under deploy/dds load and give the same QoS as
 // the code, the loopback profile binds to 127.0.0.1 only, and the roll_advisor executable runs
-// over shared memory, reports health, says why it cannot evaluate (no evaluator wired) and
-// stops cleanly on SIGTERM with a last "stopping" report.
+// over shared memory on the default configuration, reports health, says it is starting while
+// it builds the ship's hydrodynamic database into the `sas` cache (an empty SAS_CACHE_DIR of
+// its own here), and stops cleanly on SIGTERM in the middle of that build with a last
+// "stopping" report.
 #include <fcntl.h>
 #include <gtest/gtest.h>
 #include <signal.h>
@@ -117,13 +119,17 @@ TEST(RollAdvisorProcess, RunsReportsHealthAndStopsCleanlyOnSigterm) {
   // prepared before fork(): between fork and exec only async-signal-safe calls.
   const std::string log =
       (fs::temp_directory_path() / ("roll_advisor_" + std::to_string(getpid()) + ".log")).string();
+  const fs::path cache =
+      fs::temp_directory_path() / ("roll_advisor_cache_" + std::to_string(getpid()));
+  const std::string cache_variable = "SAS_CACHE_DIR=" + cache.string();
+  char* const environment[] = {const_cast<char*>(cache_variable.c_str()), nullptr};
   const pid_t pid = fork();
   ASSERT_GE(pid, 0);
   if (pid == 0) {
     const int fd = open(log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
     if (fd >= 0) dup2(fd, STDOUT_FILENO);
-    execl(binary.c_str(), binary.c_str(), "--config", config.c_str(), "--domain",
-          domain_text.c_str(), "--run-for-s", "300", static_cast<char*>(nullptr));
+    execle(binary.c_str(), binary.c_str(), "--config", config.c_str(), "--domain",
+           domain_text.c_str(), "--run-for-s", "300", static_cast<char*>(nullptr), environment);
     _exit(127);
   }
   const auto health_of = [&](auto predicate) {
@@ -140,36 +146,26 @@ TEST(RollAdvisorProcess, RunsReportsHealthAndStopsCleanlyOnSigterm) {
   const bool matched = eventually([&] { return peer.matched(); }, 60s);
   EXPECT_TRUE(matched);
   if (matched) {
-    // Inputs arrive; the unwired evaluator fails and health says why.
+    // Inputs arrive while the database is built (about 80 s on the simulator's grid): no
+    // evaluation yet, health says starting and why, nothing fails.
     const sas::roll_advisor::TimeNs now = SystemClock().now();
     peer.send(sas::roll_advisor::test::spectrum_sample(now, 5.0));
     peer.stream_nav(10.0, 12.0);
     EXPECT_TRUE(health_of([](const sas::dds::ServiceHealthV1& health) {
-      return health.state() == sas::dds::SERVICE_STATE_FAILED &&
-             health.state_reason().find("no risk evaluator") != std::string::npos;
+      return health.state() == sas::dds::SERVICE_STATE_STARTING &&
+             health.state_reason().find("preparing the ship model of c11 LC1") !=
+                 std::string::npos &&
+             health.state_reason().find("building its hydrodynamic database") !=
+                 std::string::npos &&
+             health.evaluations_failed() == 0;
     }));
-#ifdef SAS_HAVE_RISK
-    // libs/risk's alert logic turns the failing evaluations into a system alert.
-    EXPECT_TRUE(eventually(
-        [&] {
-          peer.poll();
-          for (const auto& alert : peer.alerts) {
-            if (alert.origin() == sas::dds::ALERT_ORIGIN_SYSTEM &&
-                alert.state() == sas::dds::ALERT_STATE_ACTIVE_UNACKNOWLEDGED &&
-                alert.text().find("evaluation failed") != std::string::npos) {
-              return true;
-            }
-          }
-          return false;
-        },
-        60s));
-#endif
   }
   ASSERT_EQ(kill(pid, SIGTERM), 0);
   int status = 0;
   ASSERT_EQ(waitpid(pid, &status, 0), pid);
   std::error_code ignored;
   fs::remove(log, ignored);
+  fs::remove_all(cache, ignored);
   EXPECT_TRUE(WIFEXITED(status));
   EXPECT_EQ(WEXITSTATUS(status), 0);
   if (matched) {

@@ -1,7 +1,9 @@
 // The service's evaluator on libs/risk, on the C11 proxy (LC1, T_R 22.78 s) in the head sea of
 // tests/unit/risk/c11_parametric_risk_test.cpp (JONSWAP Hs 8 m, Tp 13 s, gamma 7, 5.6 kn):
 // the screening flags parametric roll, the advice (warning roll 8 deg, as there) recommends a
-// change with a lower 95th-percentile roll, and a stop requested before the work ends it.
+// change with a lower 95th-percentile roll that the screening clears (exploratory runs: 1 kn
+// p95 3.9 deg, clear; 2 kn 5.4 deg, Circ.1228 flags it; 0 kn 2.5 deg), and a stop requested before
+// the work ends it.
 #ifdef SAS_HAVE_RISK
 #include "sas/roll_advisor/risk_engine_evaluator.h"
 
@@ -30,7 +32,9 @@ EvaluationInputs head_sea_inputs() {
   inputs.parameters.roll_thresholds_rad = {sas::deg_to_rad(8.0), sas::deg_to_rad(25.0)};
   inputs.parameters.horizon_s = 600.0;
   inputs.parameters.ensemble_size = 4;
-  inputs.parameters.alternative_speed_offsets_m_s = {sas::kn_to_m_s(-4.0)};
+  // 4.6 kn slower: 1 kn, where the screening is clear too (at 2 kn Circ.1228 still flags the
+  // half-period resonance, so 4 kn slower is no longer a candidate of the advice).
+  inputs.parameters.alternative_speed_offsets_m_s = {sas::kn_to_m_s(-4.6)};
   inputs.parameters.worker_threads = 2;
   return inputs;
 }
@@ -56,13 +60,17 @@ TEST(RiskEngineEvaluator, HeadSeaIsFlaggedAndAChangeIsRecommended) {
   std::printf("head sea 5.6 kn: p95 %.2f deg, mean %.2f deg\n",
               sas::rad_to_deg(risk.p95_max_roll_rad), sas::rad_to_deg(risk.expected_max_roll_rad));
   EXPECT_EQ(risk.ensemble_size, 4U);
-  EXPECT_EQ(risk.alternatives_evaluated, 1U);  // 4 kn slower
+  EXPECT_EQ(risk.alternatives_evaluated, 1U);  // 4.6 kn slower
   ASSERT_EQ(risk.exceedance.size(), 2U);
   EXPECT_EQ(risk.screening, Screening::kSusceptible);
   EXPECT_NEAR(risk.condition.relative_wave_heading_rad, sas::kPi, 1e-9);
   EXPECT_NEAR(risk.condition.natural_roll_period_s, 22.78, 0.5);
   ASSERT_TRUE(risk.recommendation) << "p95 " << sas::rad_to_deg(risk.p95_max_roll_rad);
   EXPECT_LT(risk.recommendation->p95_max_roll_rad, risk.p95_max_roll_rad);
+  EXPECT_NEAR(sas::m_s_to_kn(risk.recommendation->speed_m_s), 1.0, 1e-9);
+  ASSERT_EQ(result->live.size(), 2U);  // the current track and the alternative, for the polar
+  EXPECT_TRUE(result->live[0].current);
+  EXPECT_DOUBLE_EQ(result->live[0].p95_max_roll_rad, risk.p95_max_roll_rad);
   std::printf("advice: heading %.0f deg, %.1f kn, p95 %.2f deg\n",
               sas::rad_to_deg(risk.recommendation->heading_rad),
               sas::m_s_to_kn(risk.recommendation->speed_m_s),

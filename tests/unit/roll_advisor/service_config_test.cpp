@@ -94,6 +94,28 @@ TEST(ServiceConfig, BadValuesNameTheField) {
   EXPECT_NE(error_of(replaced(valid_text(), "transport: SHARED_MEMORY", "transport: XML_PROFILE"))
                 .find("dds.qos_profile_file is missing"),
             std::string::npos);
+  // The optional sections: each value checked once the section is there.
+  const std::string with_sections =
+      valid_text() +
+      "alerts { warning_roll_deg: 15 alarm_roll_deg: 25 alarm_probability: 0.1 "
+      "assessments_to_lower: 2 }\n"
+      "polar { roll_threshold_deg: 25 disagreement_tolerance_deg: 5 heading_step_deg: 5 "
+      "single_value_tolerance: 0.1 }\n"
+      "hydro_cache { directory: \"cache\" omega_rad_s: [0.2, 0.4] speeds_kn: [0, 8] "
+      "relative_headings_deg: [0, 180] heels_deg: [0] build_threads: 2 }\n";
+  EXPECT_EQ(error_of(with_sections), "");
+  EXPECT_EQ(error_of(replaced(with_sections, "alarm_roll_deg: 25", "alarm_roll_deg: 10")),
+            "test.pbtxt: alerts.warning_roll_deg must be below alerts.alarm_roll_deg, got 15 >= "
+            "10");
+  EXPECT_EQ(error_of(replaced(with_sections, "roll_threshold_deg: 25", "roll_threshold_deg: 20")),
+            "test.pbtxt: polar.roll_threshold_deg must be one of risk.roll_thresholds_deg, got 20");
+  EXPECT_EQ(error_of(replaced(with_sections, "heading_step_deg: 5", "heading_step_deg: 7")),
+            "test.pbtxt: polar.heading_step_deg must divide 360 deg, got 7");
+  EXPECT_EQ(error_of(replaced(with_sections, "speeds_kn: [0, 8]", "speeds_kn: [8, 0]")),
+            "test.pbtxt: hydro_cache.speeds_kn must ascend, got 0 after 8");
+  EXPECT_NE(error_of(replaced(with_sections, " heels_deg: [0]", ""))
+                .find("hydro_cache: give all of omega_rad_s"),
+            std::string::npos);
   // Unknown fields are errors, with the line.
   const std::string unknown = error_of(replaced(valid_text(), "worker_threads: 2", "workers: 2"));
   EXPECT_NE(unknown.find("test.pbtxt: line 16"), std::string::npos) << unknown;

@@ -38,8 +38,17 @@ check("Statistics.messageCount", Number(reader.statistics?.messageCount ?? -1), 
 check("Statistics.chunkCount", reader.statistics?.chunkCount, reader.chunkIndexes.length);
 check("topics", sorted([...reader.channelsById.values()].map((c) => c.topic)), sorted(expected.topics));
 check("schema names", sorted([...reader.schemasById.values()].map((s) => s.name)), sorted(expected.schemaNames));
-check("schema encodings", [...new Set([...reader.schemasById.values()].map((s) => s.encoding))], ["protobuf"]);
-check("message encodings", [...new Set([...reader.channelsById.values()].map((c) => c.messageEncoding))], ["protobuf"]);
+// Our recordings: protobuf (sas::recording's fixture) or CDR with IDL schemas (voyage tools).
+check("schema encodings", [...new Set([...reader.schemasById.values()].map((s) => s.encoding))],
+  expected.schemaEncodings ?? ["protobuf"]);
+check("message encodings", [...new Set([...reader.channelsById.values()].map((c) => c.messageEncoding))],
+  expected.messageEncodings ?? ["protobuf"]);
+// Self-describing: each schema's data holds its type (an IDL "struct X {" for omgidl).
+for (const [name, text] of Object.entries(expected.schemaDataContains ?? {})) {
+  const schema = [...reader.schemasById.values()].find((s) => s.name === name);
+  const data = schema ? new TextDecoder().decode(schema.data) : "";
+  if (!data.includes(text)) failures.push(`schema ${name}: its data does not contain ${JSON.stringify(text)}`);
+}
 check("per-topic counts (indexed)", sortedObject(indexedCounts), sortedObject(expected.topicMessageCounts));
 check("header library", reader.header.library, "shipatsea");
 

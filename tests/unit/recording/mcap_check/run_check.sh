@@ -2,11 +2,14 @@
 # Interoperability test: a recording written by sas::recording (test_recording's
 # McapInterop.WritesFixture) is read with the npm package @mcap/core, which must report the same
 # message count, topics, schema names and per-topic counts, with every CRC checked.
-# Usage: run_check.sh TEST_RECORDING_BINARY CHECK_SOURCE_DIR WORK_DIR
+# Usage: run_check.sh TEST_BINARY CHECK_SOURCE_DIR WORK_DIR [GTEST_TEST]
+# GTEST_TEST (default McapInterop.WritesFixture) is the test that writes the fixture and its
+# expected JSON when SAS_MCAP_FIXTURE_OUT is set (test_voyage_tools: VoyageMcapInterop...).
 set -euo pipefail
 test_binary=$1
 check_dir=$2
 work_dir=$3
+fixture_test=${4:-McapInterop.WritesFixture}
 
 fail() {
   echo "mcap_check: FAILED: $*" >&2
@@ -29,9 +32,9 @@ fi
 
 rm -f "$work_dir/fixture.mcap" "$work_dir/fixture.expected.json"
 SAS_MCAP_FIXTURE_OUT="$work_dir/fixture.mcap" "$test_binary" \
-  --gtest_filter='McapInterop.WritesFixture' >"$work_dir/fixture.log" 2>&1 ||
-  { cat "$work_dir/fixture.log" >&2; fail "test_recording could not write the fixture"; }
+  --gtest_filter="$fixture_test" >"$work_dir/fixture.log" 2>&1 ||
+  { cat "$work_dir/fixture.log" >&2; fail "$fixture_test could not write the fixture"; }
 [[ -s "$work_dir/fixture.mcap" && -s "$work_dir/fixture.expected.json" ]] ||
-  fail "test_recording wrote no fixture (SAS_MCAP_FIXTURE_OUT ignored?)"
+  fail "$fixture_test wrote no fixture (SAS_MCAP_FIXTURE_OUT ignored?)"
 
 node "$work_dir/check.mjs" "$work_dir/fixture.mcap" "$work_dir/fixture.expected.json"

@@ -8,6 +8,7 @@
 
 #include "sas/core/constants.h"
 #include "sas/hull/hull.h"
+#include "sas/hull/roll_stabilisers.h"
 
 namespace sas::hull {
 
@@ -30,6 +31,14 @@ struct BilgeKeel {
   double root_z = 0.0;
 };
 
+/// Roll damping from a model or full-scale test: B1 p + B2 p |p| (p the roll rate), the part
+/// not carried by the strip-theory radiation damping.
+struct MeasuredRollDamping {
+  double linear = 0.0;     ///< B1 [N m s/rad], >= 0
+  double quadratic = 0.0;  ///< B2 [N m s^2/rad^2], >= 0
+  std::string source;      ///< where it came from (the record), for reports
+};
+
 /// A loading condition as configured: exactly one of displacement or even-keel draught, and
 /// exactly one of KG or GM.
 struct LoadingCondition {
@@ -44,6 +53,9 @@ struct LoadingCondition {
   std::optional<double> pitch_radius_of_gyration;  ///< [m]
   std::optional<double> yaw_radius_of_gyration;    ///< [m]
   std::optional<double> natural_roll_period;       ///< [s]
+  /// Viscous roll damping measured for this loading (a decay test): when present it replaces
+  /// Miller and Ikeda in the simulator.
+  std::optional<MeasuredRollDamping> measured_roll_damping{};
 };
 
 struct Vessel {
@@ -54,6 +66,7 @@ struct Vessel {
   std::vector<BilgeKeel> bilge_keels;
   std::vector<LoadingCondition> loading_conditions;
   Hull hull;
+  RollStabiliserConfig stabilisers{};  ///< none unless configured
 
   /// The loading condition called `name`; throws sas::InputError listing the known ones.
   const LoadingCondition& loading(const std::string& loading_name) const;

@@ -25,6 +25,7 @@
 #include "sas/motion/instantaneous_radiation.h"
 #include "sas/motion/pose.h"
 #include "sas/motion/retardation.h"
+#include "sas/motion/roll_stabilisers.h"
 
 namespace sas::motion {
 
@@ -62,6 +63,9 @@ struct ShipModelSpec {
   /// above plus each station's change with its immersion (instantaneous_radiation.h). Not with
   /// `heeled` or the Cummins form.
   InstantaneousRadiation instantaneous;
+  /// U-tube tank and fins (roll_stabilisers.h); simulate() integrates their states. The tank is
+  /// not with `instantaneous`.
+  RollStabilisers stabilisers;
 };
 
 class ShipModel {
@@ -108,6 +112,10 @@ class ShipModel {
   Vector6d acceleration(const Vector6d& eta, const Vector6d& rate,
                         std::span<const std::complex<double>> rotors,
                         const Vector6d& extra = Vector6d::Zero()) const noexcept;
+
+  /// eta'' per unit roll moment: the roll column of (M + A)^-1 at this state, for the tank's
+  /// coupling (not for coefficients about the instantaneous surface).
+  Vector6d roll_moment_response(const Vector6d& eta) const noexcept;
 
   /// Mechanical energy in calm water [J]: 1/2 v^T (M + A) v + m g Z_G - rho g int Z dV (the
   /// potential of weight and buoyancy; Z up from the calm surface) + the springs' potential.

@@ -47,6 +47,10 @@ struct ShipModelOptions {
   bool diffraction = true;
   /// Strip theory gives no surge added mass; this fraction of the mass stands in for it.
   double surge_added_mass_fraction = 0.05;
+  /// The vessel's U-tube tank and fins (hull::Vessel::stabilisers), when it has them; false
+  /// leaves them out (the bare hull, bit for bit).
+  bool u_tube_tank = true;
+  bool fins = true;
 };
 
 /// The calm-water equilibrium pose of the loading relative to O (zero, but for its trim).

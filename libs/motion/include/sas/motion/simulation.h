@@ -21,6 +21,8 @@ struct SimulationOptions {
   double output_interval = 0.5;  ///< sampling of the series [s]; rounded to whole steps
   Vector6d initial_position = Vector6d::Zero();  ///< eta at t = 0 (roll seed, e.g. 2 deg)
   Vector6d initial_velocity = Vector6d::Zero();
+  /// Tank angle and rate, fin angle at t = 0.
+  StabiliserState initial_stabilisers;
   double capsize_roll = 1.2;  ///< |roll| beyond this ends the run [rad], > 0
   /// The series may not need more than this [bytes]; a longer run is an input error.
   std::size_t max_series_bytes = std::size_t{1} << 30;
@@ -35,6 +37,10 @@ struct TimeSample {
   Vector6d velocity = Vector6d::Zero();
   double wave_at_midship = 0.0;  ///< incident elevation at O [m]
   ShipModel::Loads loads;        ///< at this state
+  /// Tank and fin angles (zero without them).
+  StabiliserState stabilisers;
+  /// The fins' roll moment [N m] (the tank's would need eta'').
+  double stabiliser_roll_moment = 0.0;
 };
 
 enum class TerminalState { kCompleted, kCapsized, kDiverged };

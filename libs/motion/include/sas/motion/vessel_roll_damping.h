@@ -31,8 +31,11 @@ struct VesselRollDamping {
   RollViscousDamping damping;         ///< what the simulator uses
   double equivalent_linear = 0.0;     ///< B44 at the request's amplitude [N m s/rad]
   std::vector<std::string> warnings;  ///< the method's validity warnings
+  /// From the loading's measured_roll_damping, not Ikeda.
+  bool measured = false;
 };
 
+/// The loading's measured roll damping when it has one (times the multiplier), else Ikeda.
 /// Throws sas::InputError on a bad request, or a vessel with bilge keels of unequal sizes.
 VesselRollDamping vessel_roll_damping(const hull::Vessel& vessel,
                                       const hull::ResolvedLoading& loading,

@@ -22,6 +22,7 @@
 #include <iosfwd>
 #include <limits>
 #include <map>
+#include <memory>
 #include <optional>
 #include <string>
 #include <string_view>
@@ -53,6 +54,11 @@ class McapReader {
   /// Opens and validates `path` (see above). Throws sas::InputError naming the file, the byte
   /// offset and the problem.
   explicit McapReader(const std::filesystem::path& path, McapReadOptions options = {});
+
+  /// Same, from the bytes of a recording held in memory (fuzzing, tests); `label` names it in
+  /// errors where the path would. Behaves as reading a file with these bytes.
+  static McapReader from_bytes(std::string bytes, const std::string& label,
+                               McapReadOptions options = {});
 
   const std::string& profile() const { return profile_; }
   const std::string& library() const { return library_; }
@@ -91,6 +97,10 @@ class McapReader {
   };
 
   struct Opening;  // the steps of the constructor
+  McapReader(std::shared_ptr<const std::string> bytes, const std::string& label);
+  void open(McapReadOptions options);
+  // The file at path_, or a stream over bytes_ when the recording is in memory.
+  std::unique_ptr<std::istream> open_stream() const;
   void read_summary(std::string_view summary, std::uint64_t summary_start,
                     const McapStatistics& computed,
                     const std::vector<McapChunkIndex>& computed_chunks);
@@ -99,7 +109,8 @@ class McapReader {
   std::vector<McapMessage> load(std::istream& in, const Source& source) const;
 
   std::filesystem::path path_;
-  std::string label_;  // the path as errors print it
+  std::shared_ptr<const std::string> bytes_;  // set when reading from memory
+  std::string label_;                         // the path as errors print it
   std::uint64_t file_size_ = 0;
   std::string profile_;
   std::string library_;

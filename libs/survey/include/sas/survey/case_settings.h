@@ -41,6 +41,8 @@ struct ModelSettings {
   bool cummins = false;                     ///< radiation by the Cummins convolution
   bool heeled_coefficients = false;         ///< A and B follow the instantaneous roll
   bool instantaneous_coefficients = false;  ///< A and B about the instantaneous surface
+  bool u_tube_tank = true;                  ///< the vessel's U-tube tank, when it has one
+  bool fins = true;                         ///< the vessel's fin stabilisers, when it has them
 };
 
 struct IntegrationSettings {

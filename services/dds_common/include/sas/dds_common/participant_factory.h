@@ -7,7 +7,10 @@
 
 #include <cstdint>
 #include <memory>
+#include <optional>
 #include <string>
+
+#include "sas/dds_common/security.h"
 
 namespace sas::dds_common {
 
@@ -34,6 +37,12 @@ using ParticipantPtr =
 /// Throws sas::InputError on a bad domain id, std::runtime_error if Fast DDS refuses.
 ParticipantPtr make_participant(std::uint32_t domain_id, Transport transport,
                                 const std::string& name);
+/// As above, with DDS Security (sas/dds_common/security.h) when `security` is set. Throws
+/// sas::InputError naming a missing credential file, std::runtime_error when Fast DDS refuses
+/// the credentials (its log says why).
+ParticipantPtr make_participant(std::uint32_t domain_id, Transport transport,
+                                const std::string& name,
+                                const std::optional<SecurityOptions>& security);
 
 /// Loads a Fast DDS XML profile file and checks that it applied: the file parses and defines the
 /// participant profile `participant_profile`. Must run before any default QoS is asked for
@@ -44,5 +53,9 @@ void load_xml_profiles(const std::string& file, const std::string& participant_p
 /// `domain_id`. Checks that the participant got the profile's name. Throws std::runtime_error.
 ParticipantPtr make_participant_from_profile(std::uint32_t domain_id,
                                              const std::string& participant_profile);
+/// As above, with DDS Security added to the profile's QoS when `security` is set.
+ParticipantPtr make_participant_from_profile(std::uint32_t domain_id,
+                                             const std::string& participant_profile,
+                                             const std::optional<SecurityOptions>& security);
 
 }  // namespace sas::dds_common

@@ -8,6 +8,7 @@
 
 #include <cstdint>
 #include <memory>
+#include <optional>
 #include <string>
 
 #include "sas/dds_common/participant_factory.h"
@@ -24,6 +25,8 @@ struct DdsNodeOptions {
   std::string participant_profile;
   /// Requested deadline of rt/nav/state [s]; writers must offer one no longer. 0 = none.
   double nav_deadline_s = 1.0;
+  /// DDS Security credentials of the service (deploy/dds/security/); none = no security.
+  std::optional<dds_common::SecurityOptions> security;
 };
 
 class DdsNode final : public OutputSink, public AlertSink {

@@ -40,6 +40,8 @@ class RiskAlertLogic final : public AlertLogic {
                             AlertSink& sink) override;
   void on_command(const AlertCommand& command, TimeNs now, AlertSink& sink) override;
   void on_tick(TimeNs now, AlertSink& sink) override;
+  /// Replays the restored alerts into the alert manager (risk_alert_logic_restore.cpp).
+  void restore(const std::vector<Alert>& alerts, TimeNs now, AlertSink& sink) override;
 
   const risk::AlertManager& manager() const { return manager_; }
   /// Commands the alert manager refused (the reason is logged; ARC on NMEA).

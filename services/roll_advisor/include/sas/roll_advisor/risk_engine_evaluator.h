@@ -3,11 +3,11 @@
 // threads, the parametric-roll screening (parametric_screening.h) and the nearest safe advice,
 // converted to the service's RollRisk. Built only when libs/risk is (SAS_HAVE_RISK).
 //
-// It takes a ready sas::risk::AssessedShip (vessel + loading + hydrodynamic database): where
-// that comes from (a database file next to the vessel, or one built at start-up) is the
-// executable's choice, and a loading from rt/ship/loading that differs from the ship's needs a
-// new AssessedShip (not done here: the evaluator assesses the ship it was given and reports that
-// loading's name and GM).
+// It assesses either one fixed sas::risk::AssessedShip (tests) or the current model of a
+// ShipModelSource (the service): a loading from rt/ship/loading is passed on to the source,
+// which builds the new ship in the background; until it is ready the previous ship is used,
+// and the result names the loading and GM actually assessed. Before the first model is ready
+// status() says so and evaluate() throws EvaluatorNotReady.
 //
 // The sea is the DOMINANT partition of the spectrum (largest Hs) as a parametric sea: JONSWAP
 // (gamma from the message), Pierson-Moskowitz as JONSWAP with gamma 1, Bretschneider as ITTC;
@@ -15,12 +15,16 @@
 // spectrum is refused (sas::InputError: counted as a failed evaluation).
 #pragma once
 
+#include <functional>
+#include <memory>
+#include <mutex>
 #include <string>
 
 #include "sas/risk/assessed_ship.h"
 #include "sas/risk/course_advice.h"
 #include "sas/risk/roll_ensemble.h"
 #include "sas/roll_advisor/risk_evaluator.h"
+#include "sas/roll_advisor/ship_model_source.h"
 
 namespace sas::roll_advisor {
 
@@ -35,14 +39,28 @@ class RiskEngineEvaluator final : public RiskEvaluator {
   /// `ship` must outlive the evaluator. `loading_name` names the ship's loading in results.
   RiskEngineEvaluator(const risk::AssessedShip& ship, std::string loading_name,
                       RiskEngineSettings settings = {});
+  /// The ship of `source`'s current model; `source` must outlive the evaluator.
+  explicit RiskEngineEvaluator(ShipModelSource& source, RiskEngineSettings settings = {});
+  ~RiskEngineEvaluator() override;
 
   std::optional<EvaluationResult> evaluate(const EvaluationInputs& inputs,
                                            std::stop_token stop) override;
+  EvaluatorStatus status() const override;
+  void on_loading(const LoadingCondition& loading) override;
+  void set_ready_callback(std::function<void()> ready) override;
 
  private:
-  const risk::AssessedShip& ship_;
+  std::optional<EvaluationResult> evaluate_ship(const risk::AssessedShip& ship,
+                                                const std::string& loading_name,
+                                                const EvaluationInputs& inputs,
+                                                std::stop_token stop) const;
+
+  const risk::AssessedShip* ship_ = nullptr;  // fixed ship, or
+  ShipModelSource* source_ = nullptr;         // the source's current model
   std::string loading_name_;
   RiskEngineSettings settings_;
+  std::mutex ready_mutex_;
+  std::function<void()> ready_;
 };
 
 }  // namespace sas::roll_advisor

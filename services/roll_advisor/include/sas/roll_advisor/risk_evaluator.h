@@ -4,7 +4,9 @@
 #pragma once
 
 #include <cstdint>
+#include <functional>
 #include <optional>
+#include <stdexcept>
 #include <stop_token>
 #include <string>
 #include <vector>
@@ -14,9 +16,35 @@
 
 namespace sas::roll_advisor {
 
+/// One track the live ensemble evaluated (the current one or an alternative): what the polar
+/// lookup compares with its database.
+struct LiveTrack {
+  double heading_rad = 0.0;  // true
+  double speed_m_s = 0.0;    // through water
+  double expected_max_roll_rad = 0.0;
+  double p95_max_roll_rad = 0.0;
+  std::vector<RollExceedance> exceedance;  // per configured threshold
+  bool current = false;                    // the ship's own track
+};
+
 struct EvaluationResult {
   RollRisk risk;                     // the service sets evaluation_id, input stamps, timing
   std::optional<PolarLookup> polar;  // published on rt/prr/polar when present
+  std::vector<LiveTrack> live;       // the current track first, then the alternatives
+};
+
+/// Whether the evaluator can evaluate, and what health should say about it.
+struct EvaluatorStatus {
+  bool ready = true;    // false: the service waits (no evaluation is started)
+  std::string reason;   // "" = nothing to report; else reported in health (degraded when ready)
+  bool failed = false;  // it will not become ready by itself (health: failed)
+};
+
+/// Thrown by evaluate() when the evaluator has no model yet: not a failure, the service waits
+/// for the ready callback.
+class EvaluatorNotReady : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
 };
 
 class RiskEvaluator {
@@ -24,9 +52,17 @@ class RiskEvaluator {
   virtual ~RiskEvaluator() = default;
   /// Evaluates the current condition and its alternatives. Should poll `stop` and return
   /// std::nullopt soon after a stop is requested (newer input made the work stale). May throw:
-  /// the service counts the failure and keeps running.
+  /// the service counts the failure and keeps running (EvaluatorNotReady: it waits instead).
   virtual std::optional<EvaluationResult> evaluate(const EvaluationInputs& inputs,
                                                    std::stop_token stop) = 0;
+  /// Cheap, from any thread (the service asks under its own lock: must not call back).
+  virtual EvaluatorStatus status() const { return {}; }
+  /// Every accepted rt/ship/loading sample, from a listener thread; must return quickly (a new
+  /// ship model is built elsewhere).
+  virtual void on_loading(const LoadingCondition& /*loading*/) {}
+  /// `ready` is called (from any thread, never under a lock status() takes) when the evaluator
+  /// becomes ready or its model changes; an empty function detaches. The service sets it.
+  virtual void set_ready_callback(std::function<void()> /*ready*/) {}
 };
 
 /// Receives alerts for publication on rt/bam/alerts.
@@ -66,6 +102,10 @@ class AlertLogic {
   virtual void on_command(const AlertCommand& command, TimeNs now, AlertSink& sink) = 0;
   /// Periodic: silence timeouts, escalation.
   virtual void on_tick(TimeNs now, AlertSink& sink) = 0;
+  /// At start, before any other call: the alerts that were not normal when the service last
+  /// wrote its durable state. The logic takes them up and publishes them. The default keeps
+  /// nothing across restarts (a logic without alerts of its own).
+  virtual void restore(const std::vector<Alert>& /*alerts*/, TimeNs /*now*/, AlertSink& /*sink*/) {}
 };
 
 }  // namespace sas::roll_advisor

@@ -20,6 +20,7 @@
 
 #include "sas/roll_advisor/clock.h"
 #include "sas/roll_advisor/conversions.h"
+#include "sas/roll_advisor/durable_state.h"
 #include "sas/roll_advisor/input_store.h"
 #include "sas/roll_advisor/risk_evaluator.h"
 #include "sas/roll_advisor/service_config.h"
@@ -69,6 +70,8 @@ class RollAdvisor {
   bool on_loading(const sas::dds::LoadingConditionV1& sample);
   void on_alert_command(const sas::dds::AlertCommandV1& sample);
   void on_deadline_missed(Input input);
+  /// The evaluator became ready (its ship model was built): evaluate the current inputs.
+  void on_evaluator_ready();
 
   /// The current health (what the next report would say).
   HealthReport health() const;
@@ -76,6 +79,15 @@ class RollAdvisor {
   void publish_health_now();
   /// Waits until `count` evaluations completed in total, or `timeout`. True when reached.
   bool wait_for_completed(std::uint64_t count, std::chrono::milliseconds timeout) const;
+
+  // Durable state (durable_state_recorder.h; defined in roll_advisor_restore.cpp).
+  /// Before start(): the inputs of `state` that are still fresh by the staleness limits replace
+  /// the store's (a fresh restored loading replaces the initial one; stale inputs are dropped
+  /// without counting as rejections) and trigger an evaluation; its alerts go to the alert
+  /// logic's restore(). Returns the number of inputs restored.
+  int restore(const DurableState& state);
+  /// The latest valid inputs (alerts empty), stamped now: what the durable state keeps.
+  DurableState durable_inputs() const;
 
  private:
   struct Reference {  // the inputs of the latest started evaluation

@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "sas/dds_common/security.h"
 #include "sas/roll_advisor/input_store.h"
 #include "sas/roll_advisor/inputs.h"
 
@@ -17,6 +18,30 @@ namespace sas::roll_advisor {
 inline constexpr std::uint32_t kServiceConfigSchemaVersion = 1;
 
 enum class DdsTransport { kSharedMemory, kUdpLoopback, kXmlProfile };
+
+/// Where the databases of loading conditions come from (the `sas` cache, sas/io/hydro_cache.h).
+struct HydroCacheSettings {
+  std::filesystem::path directory;  // absolute; empty = the default cache directory
+  // The build grid, SI; all empty = the simulator's grid (the files `sas simulate` uses).
+  std::vector<double> omega_rad_s, speeds_m_s, headings_rad, heels_rad;
+  unsigned build_threads = 0;  // 0 = all cores
+};
+
+/// Polar lookups (polar_guidance.h).
+struct PolarSettings {
+  double roll_threshold_rad = 0.0;
+  double disagreement_tolerance_rad = 0.0;
+  double heading_step_rad = 0.0;
+  double single_value_tolerance = 0.0;
+};
+
+/// Roll alert levels; the warning is also the advice's limit of a safe track.
+struct AlertLevelSettings {
+  double warning_roll_rad = 0.2617993877991494;  // 15 deg
+  double alarm_roll_rad = 0.4363323129985824;    // 25 deg
+  double alarm_probability = 0.1;
+  unsigned assessments_to_lower = 2;
+};
 
 struct ServiceConfig {
   std::string service_name;
@@ -29,6 +54,9 @@ struct ServiceConfig {
   std::filesystem::path qos_profile_file;  // absolute, empty = none
   std::string participant_profile;
   double nav_deadline_s = 1.0;
+  std::optional<dds_common::SecurityOptions> security;  // dds.security, absolute paths
+  std::filesystem::path durable_state_path;             // absolute, empty = no durable state
+  double durable_state_min_write_interval_s = 1.0;
   RiskParameters risk;
   double evaluation_budget_s = 10.0;
   StalenessLimits staleness;
@@ -36,7 +64,10 @@ struct ServiceConfig {
   double speed_change_m_s = 0.0;
   double health_period_s = 1.0;
   std::vector<std::filesystem::path> polar_database_paths;  // absolute
-  std::filesystem::path hydro_database_path;                // absolute, empty = none
+  std::filesystem::path hydro_database_path;                // absolute, empty = the cache
+  HydroCacheSettings hydro_cache;
+  std::optional<PolarSettings> polar;  // set when polar_database_paths is not empty
+  AlertLevelSettings alerts;
 };
 
 /// Reads and validates `file`. Relative paths in it are taken from the file's directory.

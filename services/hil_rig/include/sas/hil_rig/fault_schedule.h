@@ -1,0 +1,63 @@
+// The faults the hardware-in-the-loop rig injects into the roll advisor's inputs, on a schedule
+// in seconds of rig (wall-clock) time from the start of the run:
+//   stale-radar        no wave spectrum is published during the window (the radar stopped);
+//   invalid-heading    nav samples carry a heading of NaN or 400 deg, alternately;
+//   duplicate          every nav sample is published twice, with the same stamp;
+//   out-of-order       after each nav sample, one stamped 50 ms earlier is published;
+//   publisher-restart  the input participant is deleted at the start and recreated after the
+//                      window (the downtime), as a sensor gateway that restarts.
+// From flags: "KIND@START_S" or "KIND@START_S+DURATION_S"; from a file: one fault per line,
+// "KIND START_S [DURATION_S]", '#' starts a comment. Without a duration a fault lasts
+// default_duration_s(kind).
+#pragma once
+
+#include <filesystem>
+#include <string>
+#include <vector>
+
+namespace sas::hil_rig {
+
+enum class FaultKind {
+  kStaleRadar,
+  kInvalidHeading,
+  kDuplicateMessages,
+  kOutOfOrderMessages,
+  kPublisherRestart
+};
+
+struct Fault {
+  FaultKind kind = FaultKind::kStaleRadar;
+  double start_s = 0.0;     ///< from the start of the run, >= 0
+  double duration_s = 0.0;  ///< > 0
+  double end_s() const { return start_s + duration_s; }
+};
+
+/// "stale-radar", "invalid-heading", "duplicate", "out-of-order", "publisher-restart".
+const char* fault_name(FaultKind kind);
+/// The kind named `name`. Throws sas::InputError naming `what`, the text and the known names.
+FaultKind parse_fault_kind(const std::string& name, const std::string& what);
+/// 2 s for a publisher restart (the downtime), 1 s otherwise; a stale radar needs longer than
+/// the service's spectrum staleness limit to be seen, so give it a duration.
+double default_duration_s(FaultKind kind);
+
+/// A fault from "KIND@START_S[+DURATION_S]". Throws sas::InputError naming `what` and the text.
+Fault parse_fault(const std::string& text, const std::string& what = "--fault");
+/// The faults of a schedule file. Throws sas::InputError naming the file, the line and the text.
+std::vector<Fault> read_fault_file(const std::filesystem::path& path);
+
+/// Sorts by start and checks that no two faults overlap (each fault's report is judged by what
+/// the service says in its window) and that each ends within `run_s` (> 0). Throws
+/// sas::InputError naming the faults or the times.
+std::vector<Fault> checked_schedule(std::vector<Fault> faults, double run_s);
+
+/// Which faults are active at `t_s`.
+struct ActiveFaults {
+  bool spectra_stopped = false;
+  bool invalid_heading = false;
+  bool duplicate = false;
+  bool out_of_order = false;
+  bool publisher_down = false;
+};
+ActiveFaults active_faults(const std::vector<Fault>& faults, double t_s);
+
+}  // namespace sas::hil_rig

@@ -1,0 +1,382 @@
+#include "sas/hil_rig/hil_driver.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <limits>
+#include <memory>
+#include <mutex>
+#include <thread>
+
+#include "sas/bridge_display/bridge_link.h"
+#include "sas/core/check.h"
+#include "sas/dds_common/topics.h"
+#include "sas/roll_advisor/clock.h"
+#include "sas/voyage_tools/cdr_codec.h"
+#include "sas/voyage_tools/input_publisher.h"
+
+namespace sas::hil_rig {
+
+namespace {
+
+namespace dc = sas::dds_common;
+namespace vt = sas::voyage_tools;
+using roll_advisor::TimeNs;
+using Steady = std::chrono::steady_clock;
+
+// A recorded nav sample at its source time.
+struct NavRecord {
+  std::uint64_t time_ns;
+  sas::dds::NavStateV1 sample;
+};
+
+// Heading [deg] from a to b at fraction f, the short way round, in [0, 360).
+double interpolate_heading_deg(double a, double b, double f) {
+  double step = std::fmod(b - a + 540.0, 360.0) - 180.0;
+  double heading = std::fmod(a + f * step + 360.0, 360.0);
+  return heading >= 360.0 ? heading - 360.0 : heading;
+}
+
+// The nav sample at source time `t_ns`: the recorded one before it with heading and speed
+// interpolated towards the next; held at the ends.
+sas::dds::NavStateV1 nav_at(const std::vector<NavRecord>& records, std::uint64_t t_ns) {
+  auto next = std::upper_bound(records.begin(), records.end(), t_ns,
+                               [](std::uint64_t t, const NavRecord& r) { return t < r.time_ns; });
+  if (next == records.begin()) return records.front().sample;
+  if (next == records.end()) return records.back().sample;
+  const NavRecord& before = *std::prev(next);
+  const double f = static_cast<double>(t_ns - before.time_ns) /
+                   static_cast<double>(next->time_ns - before.time_ns);
+  sas::dds::NavStateV1 sample = before.sample;
+  sample.heading_deg(
+      interpolate_heading_deg(before.sample.heading_deg(), next->sample.heading_deg(), f));
+  sample.speed_through_water_kn(
+      before.sample.speed_through_water_kn() +
+      f * (next->sample.speed_through_water_kn() - before.sample.speed_through_water_kn()));
+  return sample;
+}
+
+void validate(const HilOptions& o) {
+  SAS_THROW_UNLESS(o.domain_id <= dc::kMaxDomainId, "hil: --domain must be 0..", dc::kMaxDomainId,
+                   ", got ", o.domain_id);
+  SAS_THROW_UNLESS(std::isfinite(o.rate) && o.rate > 0.0, "hil: --rate must be > 0, got ", o.rate);
+  SAS_THROW_UNLESS(std::isfinite(o.nav_hz) && o.nav_hz >= 10.0 && o.nav_hz <= 50.0,
+                   "hil: --nav-hz must be in [10, 50] Hz, got ", o.nav_hz);
+  SAS_THROW_UNLESS(std::isfinite(o.duration_s) && o.duration_s >= 0.0,
+                   "hil: --duration-s must be >= 0 s (0: the whole source), got ", o.duration_s);
+  SAS_THROW_UNLESS(std::isfinite(o.grace_s) && o.grace_s >= 0.0,
+                   "hil: --grace-s must be >= 0 s, got ", o.grace_s);
+  SAS_THROW_UNLESS(std::isfinite(o.nav_deadline_s) && o.nav_deadline_s > 0.0,
+                   "hil: nav deadline must be > 0 s, got ", o.nav_deadline_s);
+}
+
+// What the output listeners update, under one lock.
+struct Observed {
+  std::mutex mutex;
+  Steady::time_point start;
+  bool started = false;
+  FaultJudge judge;
+  LatencyTracker latency;
+  int risks = 0, alerts = 0, polars = 0, healths = 0;
+  std::optional<roll_advisor::HealthReport> first_health, last_health;
+
+  explicit Observed(FaultJudge j) : judge(std::move(j)) {}
+
+  void on(const bridge_display::ReceivedMessage& received) {
+    std::lock_guard lock(mutex);
+    const double t_s =
+        started ? std::chrono::duration<double>(Steady::now() - start).count() : -1.0;
+    std::visit(
+        [&](const auto& message) {
+          using T = std::decay_t<decltype(message)>;
+          if constexpr (std::is_same_v<T, roll_advisor::Alert>) {
+            ++alerts;
+            if (started) {
+              judge.on_alert(message, t_s);
+              latency.on_alert(message, received.arrival_ns);
+            }
+          } else if constexpr (std::is_same_v<T, roll_advisor::RollRisk>) {
+            ++risks;
+            if (started) latency.on_risk(message, received.arrival_ns);
+          } else if constexpr (std::is_same_v<T, roll_advisor::PolarLookup>) {
+            ++polars;
+          } else {
+            ++healths;
+            if (!started) return;
+            if (!first_health) first_health = message;
+            last_health = message;
+            judge.on_health(message, t_s);
+          }
+        },
+        received.message);
+  }
+};
+
+unsigned long long nav_deadline_misses_of(const roll_advisor::HealthReport& health) {
+  for (const auto& input : health.inputs) {
+    if (input.topic == dc::kNavStateTopic) return input.deadline_misses;
+  }
+  return 0;
+}
+
+// The input side: a participant and its publisher, deleted and recreated on a restart fault.
+class Inputs {
+ public:
+  Inputs(const HilOptions& o) : options_(o) { create(); }
+  void create() {
+    participant_ = dc::make_participant(options_.domain_id, options_.transport, "sas_hil_inputs");
+    vt::InputPublisherOptions publisher_options;
+    publisher_options.nav_deadline_s = options_.nav_deadline_s;
+    publisher_ = std::make_unique<vt::InputPublisher>(*participant_, publisher_options);
+  }
+  void destroy() {
+    publisher_.reset();
+    participant_.reset();
+  }
+  bool up() const { return publisher_ != nullptr; }
+  bool wait(std::chrono::milliseconds timeout) const {
+    return publisher_->wait_for_readers(timeout, {dc::kNavStateTopic, dc::kWaveSpectrumTopic,
+                                                  dc::kLoadingTopic, dc::kAlertCommandTopic});
+  }
+  vt::InputPublisher& publisher() { return *publisher_; }
+
+ private:
+  const HilOptions& options_;
+  dc::ParticipantPtr participant_;
+  std::unique_ptr<vt::InputPublisher> publisher_;
+};
+
+// Publishes a recorded state or command sample, stamped now (windows keep their length).
+void publish_restamped(vt::InputPublisher& publisher, const vt::TimedSample& timed, TimeNs now,
+                       PublishedCounts& counts) {
+  const auto now_ns = static_cast<unsigned long long>(now);
+  if (timed.topic == dc::kWaveSpectrumTopic) {
+    sas::dds::WaveSpectrumV1 sample = vt::decode<sas::dds::WaveSpectrumV1>(timed);
+    const auto shift = [&](unsigned long long t) {
+      return t == 0 ? 0ULL : t + (now_ns - sample.stamp_utc_ns());
+    };
+    sample.window_start_utc_ns(shift(sample.window_start_utc_ns()));
+    sample.window_end_utc_ns(shift(sample.window_end_utc_ns()));
+    sample.stamp_utc_ns(now_ns);
+    publisher.publish(sample);
+    ++counts.spectra;
+  } else if (timed.topic == dc::kLoadingTopic) {
+    sas::dds::LoadingConditionV1 sample = vt::decode<sas::dds::LoadingConditionV1>(timed);
+    sample.stamp_utc_ns(now_ns);
+    publisher.publish(sample);
+    ++counts.loading;
+  } else if (timed.topic == dc::kAlertCommandTopic) {
+    sas::dds::AlertCommandV1 sample = vt::decode<sas::dds::AlertCommandV1>(timed);
+    sample.stamp_utc_ns(now_ns);
+    publisher.publish(sample);
+    ++counts.commands;
+  }
+}
+
+}  // namespace
+
+HilReport run_hil(const vt::ReplaySource& source, const std::string& source_name,
+                  const HilOptions& options, std::stop_token stop) {
+  validate(options);
+  SAS_THROW_UNLESS(!source.empty(), "hil: ", source_name, " has no input samples");
+  std::vector<NavRecord> navs;
+  std::vector<const vt::TimedSample*> others;
+  for (const vt::TimedSample& timed : source.samples()) {
+    if (timed.topic == dc::kNavStateTopic) {
+      navs.push_back({timed.log_time_ns, vt::decode<sas::dds::NavStateV1>(timed)});
+    } else {
+      others.push_back(&timed);
+    }
+  }
+  SAS_THROW_UNLESS(!navs.empty(), "hil: ", source_name, " has no rt/nav/state samples to drive");
+  const double source_s = source.duration_s();
+  const double drive_s = options.duration_s > 0.0 ? options.duration_s : source_s / options.rate;
+  SAS_THROW_UNLESS(drive_s > 0.0, "hil: ", source_name,
+                   " spans no time; give --duration-s to drive it");
+  const std::vector<Fault> schedule = checked_schedule(options.faults, drive_s);
+
+  Observed observed(FaultJudge(schedule, options.grace_s));
+  bridge_display::BridgeLink outputs(
+      options.domain_id, options.transport, "sas_hil_outputs",
+      [&](const bridge_display::ReceivedMessage& received) { observed.on(received); });
+  Inputs inputs(options);
+  const auto startup =
+      std::chrono::milliseconds(static_cast<long>(options.startup_timeout_s * 1e3));
+  const auto matched_until = Steady::now() + startup;
+  while (!(inputs.wait(std::chrono::milliseconds(100)) && outputs.matched())) {
+    if (Steady::now() > matched_until || stop.stop_requested()) {
+      // Not a bug: the service is not there (sas prints this without "internal error").
+      throw sas::InputError(sas::detail::concat(
+          "hil: the roll advisor did not match in DDS domain ", options.domain_id, " within ",
+          options.startup_timeout_s, " s (is it running on the same transport?)"));
+    }
+  }
+
+  HilReport report;
+  report.source = source_name;
+  report.source_duration_s = source_s;
+  report.rate = options.rate;
+  report.nav_hz = options.nav_hz;
+  PublishedCounts& counts = report.published;
+  const roll_advisor::SystemClock clock;
+  const auto period = std::chrono::duration_cast<Steady::duration>(
+      std::chrono::duration<double>(1.0 / options.nav_hz));
+  const auto start = Steady::now();
+  {
+    std::lock_guard lock(observed.mutex);
+    observed.start = start;
+    observed.started = true;
+  }
+  std::size_t next_other = 0;
+  int invalid_toggle = 0;
+  auto tick = start;
+  double t_s = 0.0;
+  while (!stop.stop_requested() &&
+         (t_s = std::chrono::duration<double>(Steady::now() - start).count()) <
+             drive_s + options.grace_s) {
+    const ActiveFaults active = active_faults(schedule, t_s);
+    // Source time now; held at the end during the grace time.
+    const double source_offset_s = std::min(t_s * options.rate, source_s);
+    const std::uint64_t source_ns =
+        source.start_ns() + static_cast<std::uint64_t>(source_offset_s * 1e9);
+
+    if (active.publisher_down && inputs.up()) {
+      inputs.destroy();
+      ++counts.restarts;
+    } else if (!active.publisher_down && !inputs.up()) {
+      inputs.create();
+      inputs.wait(std::chrono::milliseconds(5000));
+    }
+    // Recorded state and commands that came due.
+    for (; next_other < others.size() && others[next_other]->log_time_ns <= source_ns;
+         ++next_other) {
+      const vt::TimedSample& timed = *others[next_other];
+      if (!inputs.up()) {
+        ++counts.lost_in_restart;
+      } else if (active.spectra_stopped && timed.topic == dc::kWaveSpectrumTopic) {
+        ++counts.spectra_withheld;
+      } else {
+        publish_restamped(inputs.publisher(), timed, clock.now(), counts);
+      }
+    }
+    // Navigation, interpolated, with the nav faults.
+    if (inputs.up() && t_s < drive_s + options.grace_s) {
+      sas::dds::NavStateV1 nav = nav_at(navs, source_ns);
+      const auto now_ns = static_cast<unsigned long long>(clock.now());
+      nav.stamp_utc_ns(now_ns);
+      nav.receive_utc_ns(now_ns);
+      if (active.invalid_heading) {
+        nav.heading_deg((invalid_toggle++ % 2) == 0 ? std::numeric_limits<double>::quiet_NaN()
+                                                    : 400.0);
+        ++counts.invalid_heading;
+      }
+      inputs.publisher().publish(nav);
+      ++counts.nav;
+      if (active.duplicate) {
+        inputs.publisher().publish(nav);
+        ++counts.duplicates;
+      }
+      if (active.out_of_order) {
+        sas::dds::NavStateV1 older = nav;
+        older.stamp_utc_ns(now_ns - 50'000'000ULL);
+        older.receive_utc_ns(now_ns - 50'000'000ULL);
+        inputs.publisher().publish(older);
+        ++counts.out_of_order;
+      }
+    } else if (!inputs.up()) {
+      ++counts.lost_in_restart;
+    }
+    tick += period;
+    const auto now = Steady::now();
+    if (now > tick + period) {
+      ++report.late_ticks;
+      tick = now;  // catch up instead of bursting
+    }
+    std::this_thread::sleep_until(tick);
+  }
+  report.driven_s = std::min(t_s, drive_s);
+
+  std::lock_guard lock(observed.mutex);
+  observed.started = false;
+  report.risk_updates = observed.risks;
+  report.alerts_received = observed.alerts;
+  report.polar_updates = observed.polars;
+  report.health_reports = observed.healths;
+  report.risk_latency = observed.latency.risk_latency();
+  report.input_to_alert_latency = observed.latency.input_to_alert_latency();
+  report.roll_alert_raises = observed.latency.roll_alert_raises();
+  report.spectrum_triggered_risks = observed.latency.spectrum_triggered();
+  report.nav_triggered_risks = observed.latency.nav_triggered();
+  if (observed.first_health && observed.last_health) {
+    const auto& first = *observed.first_health;
+    const auto& last = *observed.last_health;
+    report.deadline_misses = last.deadline_misses - first.deadline_misses;
+    report.nav_deadline_misses = nav_deadline_misses_of(last) - nav_deadline_misses_of(first);
+    report.evaluations_completed = last.evaluations_completed - first.evaluations_completed;
+    report.evaluations_failed = last.evaluations_failed - first.evaluations_failed;
+  }
+  report.faults = observed.judge.outcomes();
+  for (const FaultOutcome& outcome : report.faults) report.faults_reported += outcome.reported;
+  return report;
+}
+
+io::JsonObject to_json(const HilReport& r) {
+  const auto latency = [](io::JsonObject& json, const std::string& name, const LatencySummary& s) {
+    json.set(name + "_count", s.count);
+    json.set(name + "_p50_ms", s.count > 0 ? std::optional<double>(s.p50_ms) : std::nullopt);
+    json.set(name + "_p99_ms", s.count > 0 ? std::optional<double>(s.p99_ms) : std::nullopt);
+    json.set(name + "_max_ms", s.count > 0 ? std::optional<double>(s.max_ms) : std::nullopt);
+  };
+  io::JsonObject json;
+  json.set("source", r.source);
+  json.set("source_duration_s", r.source_duration_s);
+  json.set("driven_s", r.driven_s);
+  json.set("rate", r.rate);
+  json.set("nav_rate_hz", r.nav_hz);
+  json.set("late_nav_ticks", r.late_ticks);
+  io::JsonObject published;
+  published.set("nav", r.published.nav);
+  published.set("spectra", r.published.spectra);
+  published.set("loading", r.published.loading);
+  published.set("commands", r.published.commands);
+  published.set("duplicates", r.published.duplicates);
+  published.set("out_of_order", r.published.out_of_order);
+  published.set("invalid_heading", r.published.invalid_heading);
+  published.set("spectra_withheld", r.published.spectra_withheld);
+  published.set("lost_in_restart", r.published.lost_in_restart);
+  published.set("publisher_restarts", r.published.restarts);
+  json.set("published", published);
+  json.set("risk_updates", r.risk_updates);
+  json.set("alerts_received", r.alerts_received);
+  json.set("polar_updates", r.polar_updates);
+  json.set("health_reports", r.health_reports);
+  latency(json, "risk_latency", r.risk_latency);
+  latency(json, "input_to_alert_latency", r.input_to_alert_latency);
+  json.set("roll_alert_raises", r.roll_alert_raises);
+  json.set("spectrum_triggered_risks", r.spectrum_triggered_risks);
+  json.set("nav_triggered_risks", r.nav_triggered_risks);
+  json.set("deadline_misses", static_cast<double>(r.deadline_misses));
+  json.set("nav_deadline_misses", static_cast<double>(r.nav_deadline_misses));
+  json.set("evaluations_completed", static_cast<double>(r.evaluations_completed));
+  json.set("evaluations_failed", static_cast<double>(r.evaluations_failed));
+  std::vector<io::JsonObject> faults;
+  for (const FaultOutcome& outcome : r.faults) {
+    io::JsonObject fault;
+    fault.set("kind", fault_name(outcome.fault.kind));
+    fault.set("start_s", outcome.fault.start_s);
+    fault.set("duration_s", outcome.fault.duration_s);
+    fault.set("reported", outcome.reported);
+    fault.set("detected_after_s",
+              outcome.reported ? std::optional<double>(outcome.detected_after_s) : std::nullopt);
+    fault.set("health_evidence", outcome.health_evidence);
+    fault.set("alert_evidence", outcome.alert_evidence);
+    faults.push_back(fault);
+  }
+  json.set("faults", faults);
+  json.set("faults_injected", static_cast<int>(r.faults.size()));
+  json.set("faults_reported", r.faults_reported);
+  json.set("all_faults_reported", r.faults_reported == static_cast<int>(r.faults.size()));
+  return json;
+}
+
+}  // namespace sas::hil_rig

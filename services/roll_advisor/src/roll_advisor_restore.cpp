@@ -1,0 +1,57 @@
+// RollAdvisor's durable-state members (roll_advisor.h): restoring the last valid inputs and
+// alerts at start, and the snapshot of the inputs the durable state keeps. Apart from
+// roll_advisor.cpp so the service loop stays readable.
+#include "sas/roll_advisor/roll_advisor.h"
+
+namespace sas::roll_advisor {
+
+int RollAdvisor::restore(const DurableState& state) {
+  const TimeNs now = clock_.now();
+  int restored = 0;
+  {
+    std::lock_guard lock(mutex_);
+    const StalenessLimits& limits = settings_.staleness;
+    // Fresh by the same rules as on arrival; a stale one is simply not restored (it must not
+    // count as a rejected sample and raise an invalid-input alert).
+    const auto fresh = [&](TimeNs stamp, double limit_s) {
+      const double age_s = ns_to_seconds(now - stamp);
+      return age_s <= limit_s && -age_s <= limits.max_future_s;
+    };
+    InputStore store(limits);
+    if (state.nav && fresh(state.nav->stamp_ns, limits.nav_s) &&
+        store.offer(*state.nav, now).empty()) {
+      ++restored;
+    }
+    if (state.spectrum && fresh(state.spectrum->stamp_ns, limits.wave_spectrum_s) &&
+        store.offer(*state.spectrum, now).empty()) {
+      ++restored;
+    }
+    if (state.loading && fresh(state.loading->stamp_ns, limits.loading_s) &&
+        store.offer(*state.loading, now).empty()) {
+      ++restored;
+    } else if (store_.loading()) {
+      store.offer(*store_.loading(), now);  // the initial loading of the configuration stays
+    }
+    store_ = std::move(store);
+    if (restored > 0) trigger_locked(true, now);  // evaluates once the inputs are complete
+  }
+  if (alert_logic_ != nullptr && !state.alerts.empty()) {
+    guarded("alert restore", [&] {
+      std::lock_guard alert_lock(alert_mutex_);
+      alert_logic_->restore(state.alerts, now, alerts_);
+    });
+  }
+  return restored;
+}
+
+DurableState RollAdvisor::durable_inputs() const {
+  DurableState state;
+  state.saved_ns = clock_.now();
+  std::lock_guard lock(mutex_);
+  state.nav = store_.nav();
+  state.spectrum = store_.spectrum();
+  state.loading = store_.loading();
+  return state;
+}
+
+}  // namespace sas::roll_advisor

@@ -1,0 +1,43 @@
+// The project's DDS topics as the recorder, the replayer and the rigs see them: name, type name,
+// QoS class, whether the service reads it (input) or writes it (output), and the IDL source of
+// its type (the schema stored in recordings).
+#pragma once
+
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "sas/dds_common/topic_qos.h"
+#include "sas/dds_common/topics.h"
+
+namespace sas::voyage_tools {
+
+/// Simulated time (idl/sim_clock.idl). Same name as sas::roll_advisor::kSimClockTopic.
+inline constexpr const char* kSimClockTopic = "rt/sys/clock";
+
+enum class TopicRole {
+  kInput,   // read by the roll advisor: replayed
+  kOutput,  // written by the roll advisor: recorded, never replayed
+  kClock,   // simulated time: recorded, regenerated (not copied) by a replay
+};
+
+struct ProjectTopic {
+  std::string name;       // e.g. "rt/nav/state"
+  std::string type_name;  // DDS type name, e.g. "sas::dds::NavStateV1"
+  dds_common::TopicClass topic_class;
+  TopicRole role;
+  bool keyed;            // the type has @key members
+  std::string_view idl;  // the IDL file's text (idl/<file>.idl)
+};
+
+/// Every project topic: inputs (nav, spectrum, loading, alert commands), outputs (risk, polar,
+/// alerts, health) and the clock.
+const std::vector<ProjectTopic>& project_topics();
+
+/// Null if `name` is not a project topic.
+const ProjectTopic* find_project_topic(std::string_view name);
+
+/// Like find_project_topic, but throws sas::InputError naming `what` and the topic.
+const ProjectTopic& project_topic(std::string_view name, std::string_view what);
+
+}  // namespace sas::voyage_tools
