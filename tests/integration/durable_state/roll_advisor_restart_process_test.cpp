@@ -16,6 +16,7 @@
 
 #include "roll_advisor_dds_peer.h"
 #include "roll_advisor_fakes.h"
+#include "roll_advisor_process.h"
 #include "sas/dds_common/domain_id_lock.h"
 #include "sas/roll_advisor/clock.h"
 
@@ -32,19 +33,7 @@ using sas::roll_advisor::test::Peer;
 constexpr std::uint32_t kStaleInputAlert = 9001;  // sas/risk/alert_catalogue.h
 
 pid_t start_service(const fs::path& config, std::uint32_t domain, const fs::path& log) {
-  const std::string binary = std::string(SAS_BINARY_DIR) + "/bin/roll_advisor";
-  const std::string config_text = config.string();
-  const std::string domain_text = std::to_string(domain);
-  const std::string log_text = log.string();
-  const pid_t pid = fork();
-  if (pid == 0) {
-    const int fd = open(log_text.c_str(), O_WRONLY | O_CREAT | O_APPEND, 0644);
-    if (fd >= 0) dup2(fd, STDOUT_FILENO);
-    execl(binary.c_str(), binary.c_str(), "--config", config_text.c_str(), "--domain",
-          domain_text.c_str(), "--run-for-s", "120", static_cast<char*>(nullptr));
-    _exit(127);
-  }
-  return pid;
+  return sas::roll_advisor::test::start_roll_advisor(config, domain, log, 120, /*append=*/true);
 }
 
 // The latest alert of (id, instance) the peer received, if any.

@@ -24,6 +24,7 @@
 #include "c11_motion_fixture.h"
 #include "roll_advisor_dds_peer.h"
 #include "roll_advisor_fakes.h"
+#include "roll_advisor_process.h"
 #include "sas/dds_common/domain_id_lock.h"
 #include "sas/risk/alert_catalogue.h"
 #include "sas/roll_advisor/clock.h"
@@ -75,19 +76,9 @@ TEST(RollAdvisorScenario, HeadSeaAlarmRecommendationFollowedClearsTheAlarm) {
 
   dc::DomainIdLock domain;
   Peer peer(domain.domain_id());
-  const std::string binary = std::string(SAS_BINARY_DIR) + "/bin/roll_advisor";
-  const std::string config_text = config.string();
-  const std::string domain_text = std::to_string(domain.domain_id());
-  const std::string log = (dir / "roll_advisor.log").string();
-  const pid_t pid = fork();
+  const pid_t pid = sas::roll_advisor::test::start_roll_advisor(config, domain.domain_id(),
+                                                                dir / "roll_advisor.log", 150);
   ASSERT_GE(pid, 0);
-  if (pid == 0) {
-    const int fd = open(log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-    if (fd >= 0) dup2(fd, STDOUT_FILENO);
-    execl(binary.c_str(), binary.c_str(), "--config", config_text.c_str(), "--domain",
-          domain_text.c_str(), "--run-for-s", "150", static_cast<char*>(nullptr));
-    _exit(127);
-  }
   const bool matched = eventually([&] { return peer.matched(); }, 30s);
   EXPECT_TRUE(matched);
   if (matched) {
