@@ -11,8 +11,16 @@ function(sas_add_test_dir name dir label)
   target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/support)
   target_compile_definitions(${name} PRIVATE SAS_SOURCE_DIR="${SAS_SOURCE_DIR}"
                                              SAS_BINARY_DIR="${CMAKE_BINARY_DIR}")
-  gtest_discover_tests(${name} PROPERTIES LABELS ${label} DISCOVERY_TIMEOUT 60)
+  set(serial)
+  if(name IN_LIST SAS_SERIAL_TEST_DIRS)
+    set(serial RUN_SERIAL TRUE)
+  endif()
+  gtest_discover_tests(${name} PROPERTIES LABELS ${label} ${serial} DISCOVERY_TIMEOUT 60)
 endfunction()
+
+# Run alone: the DDS Security handshakes (key agreement, signed permissions) stalled beyond 30 s
+# beside the rest of the suite under ctest -j2, and take about 1 s each when run alone.
+set(SAS_SERIAL_TEST_DIRS test_security_integration)
 
 sas_add_test_dir(test_core unit/core unit sas::core)
 sas_add_test_dir(test_hull unit/hull unit sas::hull)
