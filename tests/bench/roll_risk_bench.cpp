@@ -1,8 +1,9 @@
 // The roll-risk ensemble on the C11 proxy (LC1): one member (a 600 s horizon at 1 s steps, 41
 // wave components, the model built for its own realisation and run), and an ensemble on two
 // threads, from which the ensemble size that fits a 1 s and a 10 s budget on two cores
-// follows. A member's cost is mostly building its hull pressure model (the Smith-correction
-// tables of its own components), not the run.
+// follows. A member's cost is the hull pressure model's force evaluation (4 per step: the
+// decay factors, the Smith sums and one clip per station) and the Smith-correction table
+// rows its roll reaches (integrated on first use for its own components).
 #include <benchmark/benchmark.h>
 
 #include <thread>

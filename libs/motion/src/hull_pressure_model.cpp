@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "sas/core/check.h"
+#include "sas/core/vector_math.h"
 #include "sas/hull/section_clip.h"
 #include "sas/motion/simplified_section.h"
 
@@ -58,65 +59,142 @@ void wet_edges(const hull::Section& section, double draught, double heel,
   }
 }
 
-// E0 = int_0^1 e^{b t} dt and E1 = int_0^1 t e^{b t} dt; returns e^b. Closed forms
-// (e^b - 1)/b and (e^b (b - 1) + 1)/b^2 for |b| >= 0.1, where they lose at most ~2e-14 to
-// cancellation; below, their Taylor series to b^7, whose remainder is under 0.1^8 / 8! ~ 3e-13.
-Complex exponential_moments(Complex b, Complex& e0, Complex& e1) {
-  if (std::norm(b) >= 0.01) {
-    const Complex exp_b = std::exp(b);
-    e0 = (exp_b - 1.0) / b;
-    e1 = (exp_b * (b - 1.0) + 1.0) / (b * b);
-    return exp_b;
-  }
-  // E0 = sum b^n / (n + 1)!, E1 = sum b^n / (n! (n + 2)), by Horner.
-  static constexpr std::array<double, 8> c0{1.0,       1.0 / 2,   1.0 / 6,    1.0 / 24,
-                                            1.0 / 120, 1.0 / 720, 1.0 / 5040, 1.0 / 40320};
-  static constexpr std::array<double, 8> c1{1.0 / 2,   1.0 / 3,   1.0 / 8,    1.0 / 30,
-                                            1.0 / 144, 1.0 / 840, 1.0 / 5760, 1.0 / 45360};
-  e0 = c0[7];
-  e1 = c1[7];
-  for (int n = 6; n >= 0; --n) {
-    e0 = e0 * b + c0[static_cast<std::size_t>(n)];
-    e1 = e1 * b + c1[static_cast<std::size_t>(n)];
-  }
-  return 1.0 + b * e0;
-}
+// Over the wet edges, for every component n at once: (int g N_Y dl, int g N_Z dl,
+// int g (Y N_Z - Z N_Y) dl) for g = e^{k_n Z + i ks_n Y}, exactly: along an edge the exponent is
+// linear in the edge parameter t, so g = e^{alpha + beta t} integrates in closed form. g at an
+// edge's end is carried to the next edge's start, so a contour costs one complex exponential
+// per cut, not per edge. The components are the inner loop, so that the exponentials, sines
+// and cosines go in blocks (sas/core/vector_math.h). Writes out[(part * 3 + m) * N + n], part
+// 0 the real and 1 the imaginary part of integral m.
+class ExponentialIntegrals {
+ public:
+  ExponentialIntegrals(std::span<const double> k, std::span<const double> ks)
+      : k_(k), ks_(ks), scratch_(11 * k.size()) {}
 
-// Over the wet edges: (int g N_Y dl, int g N_Z dl, int g (Y N_Z - Z N_Y) dl) for
-// g = e^{kZ + i ks Y}, exactly: along an edge the exponent is linear in the edge parameter t,
-// so g = e^{alpha + beta t} integrates in closed form. g at an edge's end is carried to the next
-// edge's start, so a contour costs one complex exponential per cut, not per edge.
-std::array<Complex, 3> exponential_integrals(std::span<const WetEdge> edges, double k, double ks) {
-  std::array<Complex, 3> sum{};
-  Complex start{};
-  for (const WetEdge& e : edges) {
-    if (!e.follows) start = std::exp(Complex{k * e.z0, ks * e.y0});
-    const Complex beta{k * e.dz, ks * e.dy};
-    Complex e0, e1;
-    const Complex exp_beta = exponential_moments(beta, e0, e1);
-    const Complex i0 = start * e0, i1 = start * e1;  // int g dt, int t g dt
-    sum[0] += i0 * (-e.dz);
-    sum[1] += i0 * e.dy;
-    sum[2] += i0 * (e.y0 * e.dy + e.z0 * e.dz) + i1 * (e.dy * e.dy + e.dz * e.dz);
-    start *= exp_beta;
+  void integrate(std::span<const WetEdge> edges, double* out) {
+    const std::size_t n_waves = k_.size();
+    double* start_re = &scratch_[0];
+    double* start_im = start_re + n_waves;
+    double* real_exponent = start_im + n_waves;
+    double* phase = real_exponent + n_waves;
+    double* magnitude = phase + n_waves;
+    double* cosine = magnitude + n_waves;
+    double* sine = cosine + n_waves;
+    double* i0_re = sine + n_waves;
+    double* i0_im = i0_re + n_waves;
+    double* i1_re = i0_im + n_waves;
+    double* i1_im = i1_re + n_waves;
+    std::fill(out, out + 6 * n_waves, 0.0);
+    for (const WetEdge& e : edges) {
+      if (!e.follows) {  // g at a cut's start: e^{k z0 + i ks y0}
+        for (std::size_t n = 0; n < n_waves; ++n) {
+          real_exponent[n] = k_[n] * e.z0;
+          phase[n] = ks_[n] * e.y0;
+        }
+        cis(n_waves, real_exponent, phase, magnitude, cosine, sine);
+        for (std::size_t n = 0; n < n_waves; ++n) {
+          start_re[n] = magnitude[n] * cosine[n];
+          start_im[n] = magnitude[n] * sine[n];
+        }
+      }
+      // e^beta, beta = (k dz, ks dy), and the moments E0 = int e^{beta t} dt and
+      // E1 = int t e^{beta t} dt, in closed form here and by series where |beta| < 0.1.
+      for (std::size_t n = 0; n < n_waves; ++n) {
+        real_exponent[n] = k_[n] * e.dz;
+        phase[n] = ks_[n] * e.dy;
+      }
+      cis(n_waves, real_exponent, phase, magnitude, cosine, sine);
+      // In real arithmetic: a std::complex product carries the NaN-recovery branches of C
+      // Annex G and a division a call to __divdc3, and neither vectorises.
+      for (std::size_t n = 0; n < n_waves; ++n) {
+        const double br = real_exponent[n], bi = phase[n];
+        const double xr = magnitude[n] * cosine[n], xi = magnitude[n] * sine[n];  // e^b
+        const double norm = br * br + bi * bi;
+        const double ur = br / norm, ui = -bi / norm;             // 1 / b
+        const double vr = ur * ur - ui * ui, vi = 2.0 * ur * ui;  // 1 / b^2
+        const double tr = xr * (br - 1.0) - xi * bi + 1.0, ti = xr * bi + xi * (br - 1.0);
+        double s0r, s0i, s1r, s1i;
+        series_moments(br, bi, s0r, s0i, s1r, s1i);
+        // Both forms, then a choice: a branch per component would not vectorise.
+        const bool small = norm < 0.01;
+        const double e0r = small ? s0r : (xr - 1.0) * ur - xi * ui;
+        const double e0i = small ? s0i : (xr - 1.0) * ui + xi * ur;
+        const double e1r = small ? s1r : tr * vr - ti * vi;
+        const double e1i = small ? s1i : tr * vi + ti * vr;
+        const double sr = start_re[n], si = start_im[n];
+        i0_re[n] = sr * e0r - si * e0i;  // int g dt
+        i0_im[n] = sr * e0i + si * e0r;
+        i1_re[n] = sr * e1r - si * e1i;  // int t g dt
+        i1_im[n] = sr * e1i + si * e1r;
+        start_re[n] = sr * xr - si * xi;  // g at the edge's end
+        start_im[n] = sr * xi + si * xr;
+      }
+      const double moment0 = e.y0 * e.dy + e.z0 * e.dz, moment1 = e.dy * e.dy + e.dz * e.dz;
+      for (std::size_t n = 0; n < n_waves; ++n) {
+        out[0 * n_waves + n] += i0_re[n] * -e.dz;
+        out[1 * n_waves + n] += i0_re[n] * e.dy;
+        out[2 * n_waves + n] += i0_re[n] * moment0 + i1_re[n] * moment1;
+        out[3 * n_waves + n] += i0_im[n] * -e.dz;
+        out[4 * n_waves + n] += i0_im[n] * e.dy;
+        out[5 * n_waves + n] += i0_im[n] * moment0 + i1_im[n] * moment1;
+      }
+    }
   }
-  return sum;
-}
 
-// The same for g = 1 + i ks Y, exactly (polynomial in t).
-std::array<Complex, 3> polynomial_integrals(std::span<const WetEdge> edges, double ks) {
-  std::array<Complex, 3> sum{};
+ private:
+  // magnitude = e^{real_exponent}, (cosine, sine) of phase.
+  static void cis(std::size_t n, const double* real_exponent, const double* phase,
+                  double* magnitude, double* cosine, double* sine) {
+    exponentials({real_exponent, n}, {magnitude, n});
+    cosines({phase, n}, {cosine, n});
+    sines({phase, n}, {sine, n});
+  }
+
+  // E0 = sum b^n / (n + 1)!, E1 = sum b^n / (n! (n + 2)), by Horner, to b^7: for |b| < 0.1
+  // the remainder is under 0.1^8 / 8! ~ 3e-13, where the closed forms (e^b - 1)/b and
+  // (e^b (b - 1) + 1)/b^2 lose to cancellation (at most ~2e-14 above it). b = br + i bi.
+  static void series_moments(double br, double bi, double& e0r, double& e0i, double& e1r,
+                             double& e1i) {
+    static constexpr std::array<double, 8> c0{1.0,       1.0 / 2,   1.0 / 6,    1.0 / 24,
+                                              1.0 / 120, 1.0 / 720, 1.0 / 5040, 1.0 / 40320};
+    static constexpr std::array<double, 8> c1{1.0 / 2,   1.0 / 3,   1.0 / 8,    1.0 / 30,
+                                              1.0 / 144, 1.0 / 840, 1.0 / 5760, 1.0 / 45360};
+    e0r = c0[7];
+    e0i = 0.0;
+    e1r = c1[7];
+    e1i = 0.0;
+    for (std::size_t n = 7; n-- > 0;) {
+      const double a0r = e0r * br - e0i * bi + c0[n], a0i = e0r * bi + e0i * br;
+      const double a1r = e1r * br - e1i * bi + c1[n], a1i = e1r * bi + e1i * br;
+      e0r = a0r;
+      e0i = a0i;
+      e1r = a1r;
+      e1i = a1i;
+    }
+  }
+
+  std::span<const double> k_, ks_;
+  std::vector<double> scratch_;
+};
+
+// The same for g = 1 + i ks Y, exactly (polynomial in t). Each integral is R + i ks I with R
+// and I real and independent of the component, so a station's sum over components of
+// Re{q_n (R + i ks_n I)} is R zeta + I h_Y (zeta = sum Re q_n, h_Y = -sum ks_n Im q_n): the
+// table keeps R (out[0..2]) and I (out[3..5]) once per heel, not per component.
+std::array<double, 6> polynomial_integrals(std::span<const WetEdge> edges) {
+  std::array<double, 6> out{};
   for (const WetEdge& e : edges) {
-    const double mid_y = e.y0 + 0.5 * e.dy;
-    const Complex g_mean{1.0, ks * mid_y};  // int g dt
+    const double mid_y = e.y0 + 0.5 * e.dy;  // int y dt
     const double c0 = e.y0 * e.dy + e.z0 * e.dz, c1 = e.dy * e.dy + e.dz * e.dz;
-    sum[0] += g_mean * (-e.dz);
-    sum[1] += g_mean * e.dy;
-    // int (1 + i ks (y0 + t dy)) (c0 + c1 t) dt
-    sum[2] +=
-        Complex{c0 + 0.5 * c1, ks * (e.y0 * c0 + 0.5 * (e.y0 * c1 + e.dy * c0) + e.dy * c1 / 3.0)};
+    out[0] -= e.dz;
+    out[1] += e.dy;
+    out[2] += c0 + 0.5 * c1;
+    out[3] -= e.dz * mid_y;
+    out[4] += e.dy * mid_y;
+    // int (y0 + t dy) (c0 + c1 t) dt
+    out[5] += e.y0 * c0 + 0.5 * (e.y0 * c1 + e.dy * c0) + e.dy * c1 / 3.0;
   }
-  return sum;
+  return out;
 }
 
 }  // namespace
@@ -139,6 +217,7 @@ HullPressureModel::HullPressureModel(const hull::Hull& hull, double draught, con
                          std::isfinite(w.omega_e) && std::isfinite(std::abs(w.complex_amplitude)),
                      "hull pressure model: wave component with wave number ", w.wave_number,
                      " rad/m, encounter frequency ", w.omega_e, " rad/s");
+    k_.push_back(w.wave_number);
     k_cos_mu_.push_back(w.wave_number * std::cos(w.heading));
     k_sin_mu_.push_back(w.wave_number * std::sin(w.heading));
   }
@@ -162,12 +241,16 @@ HullPressureModel::HullPressureModel(const hull::Hull& hull, double draught, con
     st.calm_centroid_z = calm.area > 0.0 ? calm.first_moment_z / calm.area - draught : 0.0;
     any_wetted = any_wetted || calm.area > 0.0;
     st.phasor.resize(n_waves);
-    st.linear.assign(n_waves * 3, Complex{});
-    wet_edges(st.section.section(), draught, 0.0, edges);
-    for (std::size_t n = 0; n < n_waves; ++n) {
+    for (std::size_t n = 0; n < n_waves; ++n)
       st.phasor[n] = waves_[n].complex_amplitude * std::polar(1.0, k_cos_mu_[n] * st.x);
-      const auto linear = exponential_integrals(edges, waves_[n].wave_number, k_sin_mu_[n]);
-      for (int m = 0; m < 3; ++m) st.linear[n * 3 + static_cast<std::size_t>(m)] = linear[m];
+    if (options.froude_krylov == FroudeKrylovModel::kLinear) {  // only linear_excitation() reads it
+      st.linear.assign(n_waves * 3, Complex{});
+      wet_edges(st.section.section(), draught, 0.0, edges);
+      std::vector<double> integrals(6 * n_waves);
+      ExponentialIntegrals(k_, k_sin_mu_).integrate(edges, integrals.data());
+      for (std::size_t n = 0; n < n_waves; ++n)
+        for (std::size_t m = 0; m < 3; ++m)
+          st.linear[n * 3 + m] = {integrals[m * n_waves + n], integrals[(3 + m) * n_waves + n]};
     }
     stations_.push_back(std::move(st));
   }
@@ -176,7 +259,8 @@ HullPressureModel::HullPressureModel(const hull::Hull& hull, double draught, con
   smith_ = std::make_shared<SmithTable>();
   smith_->ready = std::make_unique<std::atomic<bool>[]>(heel_count_);
   for (std::size_t h = 0; h < heel_count_; ++h) smith_->ready[h].store(false);
-  smith_->rows.assign(stations_.size(), std::vector<Complex>(heel_count_ * n_waves * 6));
+  smith_->exponential.assign(stations_.size(), std::vector<double>(heel_count_ * 6 * n_waves));
+  smith_->polynomial.assign(stations_.size(), std::vector<double>(heel_count_ * 6));
 }
 
 void HullPressureModel::ensure_smith_row(std::size_t h) const {
@@ -188,17 +272,13 @@ void HullPressureModel::ensure_smith_row(std::size_t h) const {
   const std::size_t n_waves = waves_.size();
   const double heel = -options_.max_table_heel + static_cast<double>(h) * options_.table_heel_step;
   std::vector<WetEdge> edges;
+  ExponentialIntegrals exponential(k_, k_sin_mu_);
   for (std::size_t i = 0; i < stations_.size(); ++i) {
     wet_edges(stations_[i].section.section(), draught_, heel, edges);
-    std::vector<Complex>& row = smith_->rows[i];
-    for (std::size_t n = 0; n < n_waves; ++n) {
-      const auto e = exponential_integrals(edges, waves_[n].wave_number, k_sin_mu_[n]);
-      const auto p = polynomial_integrals(edges, k_sin_mu_[n]);
-      for (std::size_t m = 0; m < 3; ++m) {
-        row[(h * n_waves + n) * 6 + m] = e[m];
-        row[(h * n_waves + n) * 6 + 3 + m] = p[m];
-      }
-    }
+    exponential.integrate(edges, &smith_->exponential[i][h * 6 * n_waves]);
+    const auto p = polynomial_integrals(edges);
+    std::copy(p.begin(), p.end(),
+              smith_->polynomial[i].begin() + static_cast<std::ptrdiff_t>(h * 6));
   }
   smith_->ready[h].store(true, std::memory_order_release);
 }
@@ -251,26 +331,49 @@ Vector6d HullPressureModel::evaluate(const Vector6d& eta,
       station_immersion[i] = elevation - (eta[2] + r(2, 0) * st.x);
     }
     if (nonlinear) {
-      const Complex* t0 = with_smith ? &smith_->rows[i][h0 * n_waves * 6] : nullptr;
-      const Complex* t1 = with_smith ? t0 + n_waves * 6 : nullptr;
       const double lift = eta[2] + r(2, 0) * st.x;  // vertical displacement of the station
-      for (std::size_t n = 0; n < n_waves; ++n) {
-        const double pr = st.phasor[n].real(), pi = st.phasor[n].imag();
-        const double rr = rotors[n].real(), ri = rotors[n].imag();
-        const double qr = pr * rr - pi * ri, qi = pr * ri + pi * rr;  // q = phasor * rotor
-        zeta += qr;
-        slope_y -= k_sin_mu_[n] * qi;
+      const double* e0 = with_smith ? &smith_->exponential[i][h0 * 6 * n_waves] : nullptr;
+      const double* e1 = with_smith ? e0 + 6 * n_waves : nullptr;
+      // Components in blocks, so that the loops below run over plain arrays.
+      constexpr std::size_t kBlock = 64;
+      double qr[kBlock], qi[kBlock], decay[kBlock], depth_exponent[kBlock];
+      for (std::size_t start = 0; start < n_waves; start += kBlock) {
+        const std::size_t count = std::min(kBlock, n_waves - start);
+        for (std::size_t j = 0; j < count; ++j) {
+          const std::size_t n = start + j;
+          const double pr = st.phasor[n].real(), pi = st.phasor[n].imag();
+          const double rr = rotors[n].real(), ri = rotors[n].imag();
+          qr[j] = pr * rr - pi * ri;  // q = phasor * rotor
+          qi[j] = pr * ri + pi * rr;
+          zeta += qr[j];
+          slope_y -= k_sin_mu_[n] * qi[j];
+        }
         if (!with_smith) continue;
-        const double decay = std::exp(waves_[n].wave_number * lift);
-        const Complex* a = t0 + 6 * n;
-        const Complex* b = t1 + 6 * n;
-        for (int m = 0; m < 3; ++m) {
-          // Re{q (decay e - p)}, e and p interpolated in heel.
-          const double er = a[m].real() + hf * (b[m].real() - a[m].real());
-          const double ei = a[m].imag() + hf * (b[m].imag() - a[m].imag());
-          const double fr = a[m + 3].real() + hf * (b[m + 3].real() - a[m + 3].real());
-          const double fi = a[m + 3].imag() + hf * (b[m + 3].imag() - a[m + 3].imag());
-          smith[m] += qr * (decay * er - fr) - qi * (decay * ei - fi);
+        for (std::size_t j = 0; j < count; ++j) depth_exponent[j] = k_[start + j] * lift;
+        exponentials({depth_exponent, count}, decay);
+        for (std::size_t m = 0; m < 3; ++m) {
+          // Re{q decay e}, e interpolated in heel.
+          const double* ar = e0 + m * n_waves + start;
+          const double* ai = e0 + (3 + m) * n_waves + start;
+          const double* br = e1 + m * n_waves + start;
+          const double* bi = e1 + (3 + m) * n_waves + start;
+          double sum = 0.0;
+          for (std::size_t j = 0; j < count; ++j) {
+            const double er = ar[j] + hf * (br[j] - ar[j]);
+            const double ei = ai[j] + hf * (bi[j] - ai[j]);
+            sum += decay[j] * (qr[j] * er - qi[j] * ei);
+          }
+          smith[m] += sum;
+        }
+      }
+      if (with_smith) {
+        // The 1 + ikYs part: R zeta + I h_Y (polynomial_integrals()).
+        const double* p0 = &smith_->polynomial[i][h0 * 6];
+        const double* p1 = p0 + 6;
+        for (std::size_t m = 0; m < 3; ++m) {
+          const double real_part = p0[m] + hf * (p1[m] - p0[m]);
+          const double slope_part = p0[3 + m] + hf * (p1[3 + m] - p0[3 + m]);
+          smith[m] -= real_part * zeta + slope_part * slope_y;
         }
       }
       if (immersion_wanted) station_immersion[i] = zeta - lift;

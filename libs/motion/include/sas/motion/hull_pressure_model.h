@@ -118,24 +118,27 @@ class HullPressureModel {
     double calm_area = 0.0, calm_centroid_z = 0.0;  // below the calm waterline, body frame z
     // c_n e^{i k x cos mu}: [n]
     std::vector<std::complex<double>> phasor;
-    // Full incident-pressure integral on the calm upright contour, [n * 3 + mode]
+    // Full incident-pressure integral on the calm upright contour, [n * 3 + mode] (kLinear only)
     std::vector<std::complex<double>> linear;
   };
-  // The Smith correction per station, heel and component, the e^{kZ + ikYs} part then the
-  // 1 + ikYs part: rows[station][(heel * N + n) * 6 + part * 3 + (Y force, Z force, X moment)].
+  // The Smith correction per station and heel: the e^{kZ + ikYs} part per component, laid out
+  // for a loop over components, exponential[station][((heel * 2 + re/im) * 3 + (Y force,
+  // Z force, X moment)) * N + n], and the 1 + ikYs part, whose sum over components needs only
+  // the local elevation and slope, polynomial[station][heel * 6 + (R, I) * 3 + the same].
   // A heel row is integrated on first use, for every station at once: a run that rolls 20 deg
   // reads about a third of the 49 rows, and the table was most of a short run's set-up. Shared
   // by copies and safe across threads (a model may serve several runs at once).
   struct SmithTable {
     std::mutex fill;
     std::unique_ptr<std::atomic<bool>[]> ready;  // [heel]
-    std::vector<std::vector<std::complex<double>>> rows;
+    std::vector<std::vector<double>> exponential;
+    std::vector<std::vector<double>> polynomial;
   };
   // Makes heel row h of the Smith table ready.
   void ensure_smith_row(std::size_t h) const;
 
   std::vector<Station> stations_;
-  std::vector<double> k_cos_mu_, k_sin_mu_;  // [n]
+  std::vector<double> k_, k_cos_mu_, k_sin_mu_;  // [n]
   std::size_t heel_count_ = 0;
   std::shared_ptr<SmithTable> smith_;
 };

@@ -11,16 +11,14 @@
 //
 // PARALLEL WORK. plan_ensemble() returns one independent job per member; a worker pool runs
 // them in any order and on any threads (they share the immutable AssessedShip and the prepared
-// sea), and collect_ensemble() puts the results together. CANCELLATION is between members only:
-// motion::simulate() runs a member to its end and offers no hook to stop inside a run, so a job
-// checks its std::stop_token when it starts and again between building its model and running
-// it (a stale ensemble finishes at most the runs already started; a C11 member over 600 s at 1 s
-// steps takes about 0.5 s of one core, four fifths of it building the model:
-// tests/bench/roll_risk_bench.cpp).
+// sea), and collect_ensemble() puts the results together. CANCELLATION: a job checks its
+// std::stop_token when it starts, after building its model and before every step of its run
+// (a C11 member over 600 s at 1 s steps takes about 70 ms of one core,
+// tests/bench/roll_risk_bench.cpp, so a stop is seen within a fraction of a millisecond).
 //
 // Each member: components from the spectrum (long-crested from the mean direction, or
-// short-crested with cos-2s spreading), the ship model built for them (single-frequency
-// radiation with roll's coefficients at the natural roll frequency, nonlinear Froude-Krylov),
+// short-crested with cos-2s spreading), the ship model built for them (the simulator's
+// defaults: each mode's radiation at its own frequency, nonlinear Froude-Krylov),
 // simplified-Ikeda viscous roll damping (linear plus quadratic, evaluated at
 // damping_amplitude) and a run from the calm equilibrium with `initial_roll` added: the seed
 // parametric roll needs in long-crested head or following seas, where nothing else excites roll.
@@ -52,8 +50,8 @@ struct EnsembleSettings {
   double damping_amplitude = 0.2618;  ///< roll amplitude of the Ikeda evaluation [rad] (15 deg)
   double ramp_duration = 60.0;        ///< waves grow over this time [s], >= 0, < horizon
   /// Heel step of the hull pressure model's Smith-correction tables [rad], (0, 0.2]. Building
-  /// the tables is most of a member's cost (each member has its own wave components) and
-  /// grows as 1 / step: 0.1 rad halves it against the simulator's 0.05 (tests/bench).
+  /// the rows its roll reaches is a fifth of a member's cost (each member has its own wave
+  /// components) and grows as 1 / step: 0.1 rad halves it against the simulator's 0.05.
   double smith_table_heel_step = 0.1;
   /// Throws sas::InputError naming the field and the value.
   void validate() const;
