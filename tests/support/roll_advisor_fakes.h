@@ -54,12 +54,21 @@ class FakeEvaluator final : public RiskEvaluator {
       RollRisk current = risk;
       current.recommendation.reset();
       current.alternatives_evaluated = 0;
+      while (hold_current.load()) {  // the current condition's phase, held while set
+        if (stop.stop_requested()) return std::nullopt;
+        std::this_thread::sleep_for(std::chrono::milliseconds(1));
+      }
       std::function<void(const RollRisk&)> hand_on;
       {
         std::lock_guard lock(callback_mutex);
         hand_on = on_current;
       }
       if (hand_on) hand_on(current);
+      // The alternatives' phase: held while hold_alternatives, until stopped.
+      while (hold_alternatives.load()) {
+        if (stop.stop_requested()) return std::nullopt;
+        std::this_thread::sleep_for(std::chrono::milliseconds(1));
+      }
       risk.alternatives_evaluated = 1;
     }
     if (with_polar) {
@@ -80,7 +89,9 @@ class FakeEvaluator final : public RiskEvaluator {
   std::atomic<int> delay_ms{0};
   std::atomic<bool> fail{false};
   std::atomic<bool> with_polar{false};
-  std::atomic<bool> progressive{false};  // hand the current risk on before the complete one
+  std::atomic<bool> progressive{false};        // hand the current risk on before the complete one
+  std::atomic<bool> hold_alternatives{false};  // progressive: no complete risk while set
+  std::atomic<bool> hold_current{false};       // progressive: no current risk while set
   std::atomic<int> calls{0};
   std::mutex callback_mutex;
   std::function<void(const RollRisk&)> on_current;

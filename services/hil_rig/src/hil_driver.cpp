@@ -128,8 +128,11 @@ struct Observed {
             }
           } else if constexpr (std::is_same_v<T, roll_advisor::RollRisk>) {
             ++risks;
-            if (!started) return;
             roll_advisor::RollRisk risk = message;
+            if (!started) {
+              if (to_wall(risk)) latency.on_warmup_risk(risk);
+              return;
+            }
             if (to_wall(risk)) {
               latency.on_risk(risk, received.arrival_ns);
             } else {

@@ -57,6 +57,13 @@ void LatencyTracker::on_risk(const roll_advisor::RollRisk& risk, TimeNs arrival_
                !complete};
 }
 
+void LatencyTracker::on_warmup_risk(const roll_advisor::RollRisk& risk) {
+  last_spectrum_stamp_ = risk.spectrum_stamp_ns;
+  const TimeNs trigger = std::max(risk.nav_stamp_ns, risk.spectrum_stamp_ns);
+  previous_ = {risk.nav_stamp_ns, risk.spectrum_stamp_ns, risk.loading_stamp_ns, trigger,
+               risk.alternatives_evaluated == 0};
+}
+
 void LatencyTracker::on_alert(const roll_advisor::Alert& alert, TimeNs arrival_ns) {
   if (alert.origin != AlertOrigin::kRoll) return;
   const auto key = std::make_pair(alert.id, alert.instance);

@@ -68,6 +68,27 @@ RollRisk to_risk(const risk::AssessedShip& ship, const std::string& loading_name
 
 }  // namespace
 
+std::vector<risk::Alternative> RiskEngineEvaluator::live_alternatives(
+    const risk::AssessedShip& ship, const risk::ScreeningWave& wave, const risk::MeasuredSea& sea,
+    std::vector<risk::Alternative> around, unsigned limit, double damping_amplitude) const {
+  // The screening first: a track it flags is never advised, so its ensemble would be spent
+  // for nothing. Then the nearest first, as the advice prefers them: a farther track matters
+  // only when every nearer one is unsafe or rolls more.
+  std::vector<std::pair<double, risk::Alternative>> cleared;
+  for (risk::Alternative& a : around) {
+    if (risk::screen_parametric_roll(ship, wave, {sea, a.track}, damping_amplitude)
+            .parametric_roll_conditions)
+      continue;
+    cleared.emplace_back(risk::change_cost(a, settings_.advice), std::move(a));
+  }
+  std::stable_sort(cleared.begin(), cleared.end(),
+                   [](const auto& x, const auto& y) { return x.first < y.first; });
+  if (limit > 0 && cleared.size() > limit) cleared.resize(limit);
+  std::vector<risk::Alternative> out;
+  for (auto& [cost, a] : cleared) out.push_back(std::move(a));
+  return out;
+}
+
 RiskEngineEvaluator::RiskEngineEvaluator(const risk::AssessedShip& ship, std::string loading_name,
                                          RiskEngineSettings settings)
     : ship_(&ship), loading_name_(std::move(loading_name)), settings_(std::move(settings)) {
@@ -157,7 +178,10 @@ std::optional<EvaluationResult> RiskEngineEvaluator::evaluate_ship(const risk::A
   for (double offset : inputs.parameters.alternative_speed_offsets_m_s) {
     around.speed_offsets_kn.push_back(sas::m_s_to_kn(offset));
   }
-  std::vector<risk::Alternative> alternatives = risk::alternatives_around(ship, track, around);
+  const risk::ScreeningWave wave = risk::screening_wave(ship, sea);
+  const std::vector<risk::Alternative> alternatives =
+      live_alternatives(ship, wave, sea, risk::alternatives_around(ship, track, around),
+                        inputs.parameters.live_alternatives, ensemble.damping_amplitude);
   std::vector<risk::AssessedCondition> conditions{current};
   for (const risk::Alternative& alternative : alternatives) {
     conditions.push_back({sea, alternative.track});
@@ -178,7 +202,6 @@ std::optional<EvaluationResult> RiskEngineEvaluator::evaluate_ship(const risk::A
   std::atomic<std::size_t> next{0};
   std::exception_ptr failure;
   std::mutex failure_mutex;
-  const risk::ScreeningWave wave = risk::screening_wave(ship, sea);
   const risk::ParametricScreening screening =
       risk::screen_parametric_roll(ship, wave, current, ensemble.damping_amplitude);
   // The current track's members are the first jobs, so the workers finish them first; the one
@@ -237,16 +260,11 @@ std::optional<EvaluationResult> RiskEngineEvaluator::evaluate_ship(const risk::A
   out = to_risk(ship, loading_name, inputs, sea, now, screening, ensemble.horizon);
   // Advice only when the current track is not safe, by the ensemble or by the screening (the
   // roll alert policy warns on either): it recommends, it never steers. Only tracks clear of
-  // the screening are candidates, so a recommended track clears the warning too.
+  // the screening were assessed (live_alternatives()), so a recommended track clears the
+  // warning too.
   if (!risk::is_safe(now, settings_.advice) || screening.parametric_roll_conditions) {
-    std::vector<risk::AssessedAlternative> candidates;
-    for (std::size_t a = 0; a < assessed.size(); ++a) {
-      if (!risk::screen_parametric_roll(ship, wave, conditions[a + 1], ensemble.damping_amplitude)
-               .parametric_roll_conditions)
-        candidates.push_back(assessed[a]);
-    }
     const risk::AdviceDecision decision =
-        risk::choose_advice(candidates, now, settings_.advice, last_advice());
+        risk::choose_advice(assessed, now, settings_.advice, last_advice());
     switch (decision.outcome) {
       case risk::AdviceOutcome::kAdvised:
         out.advice = AdviceStatus::kAdvised;

@@ -36,6 +36,9 @@ std::unique_ptr<RiskWiring> wire_risk(const ServiceConfig& config) {
   RiskEngineSettings engine;
   engine.advice.warning_roll = config.alerts.warning_roll_rad;
   engine.ensemble.ramp_duration = kEnsembleWaveRampS;  // the horizon was checked against it
+  // 1 s steps: the ensemble's p95 within 0.1 deg of 0.25 s steps, at half the cost of 0.5 s
+  // (tests/unit/risk/ensemble_time_step_test.cpp).
+  engine.ensemble.time_step = 1.0;
   wiring->engine = std::make_unique<RiskEngineEvaluator>(*wiring->source, engine);
   wiring->evaluator = wiring->engine.get();
 

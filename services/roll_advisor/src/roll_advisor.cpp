@@ -212,11 +212,13 @@ void RollAdvisor::trigger_locked(bool significant, TimeNs now) {
 
 void RollAdvisor::request_evaluation_locked() {
   pending_ = true;
-  // Newer input makes a running evaluation stale: cancel it, the loop starts the new one. Not
-  // twice in a row, though: under a flood of triggers (a heading flapping across the change
-  // threshold) every evaluation would be cancelled and no risk ever published; the one after a
-  // cancellation runs to its end and the newest inputs are evaluated right after it.
-  if (running_ && !last_was_cancelled_) current_evaluation_.request_stop();
+  // Newer input makes a running evaluation stale: cancel it, the loop starts the new one. Once
+  // its current-condition risk is out, always: only its alternatives remain, and they are
+  // alternatives to a track the ship has left, while the new current condition must not wait
+  // for them (issue 21: 1 s). Before that, not twice in a row: under a flood of triggers (a
+  // heading flapping across the change threshold) every evaluation would be cancelled and no
+  // risk ever published; the one after a cancellation runs until its current risk is out.
+  if (running_ && (current_published_ || !last_was_cancelled_)) current_evaluation_.request_stop();
   changed_.notify_all();
 }
 
@@ -340,6 +342,8 @@ void RollAdvisor::publish_current_risk(RollRisk risk) {
     if (!running_ || current_evaluation_.stop_requested()) return;
     stamp_risk_locked(risk, std::chrono::steady_clock::now());
     current_published_ = true;
+    // Newer input came while the current condition was protected: its alternatives give way.
+    if (pending_) current_evaluation_.request_stop();
   }
   guarded("risk publication", [&] { outputs_.publish_risk(risk); });
   guarded("roll alert", [&] {

@@ -325,6 +325,12 @@ ServiceConfig parse_service_config(const std::string& text, const std::string& o
                      offset);
     config.risk.alternative_speed_offsets_m_s.push_back(sas::kn_to_m_s(offset));
   }
+  if (risk.has_live_alternatives()) {
+    SAS_THROW_UNLESS(risk.live_alternatives() <= 1000, origin,
+                     ": risk.live_alternatives must be in [0, 1000], got ",
+                     risk.live_alternatives());
+    config.risk.live_alternatives = risk.live_alternatives();
+  }
   config.evaluation_budget_s =
       required(origin, "risk.evaluation_budget_s", risk.has_evaluation_budget_s(),
                risk.evaluation_budget_s(), 0.001, 3600.0, "s");

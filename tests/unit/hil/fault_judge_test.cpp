@@ -201,5 +201,32 @@ TEST(LatencyTracker, TheCurrentRiskAndTheAlternativesHaveTheirOwnLatencies) {
   EXPECT_DOUBLE_EQ(alternatives.p50_ms, 300.0);
 }
 
+// The rig's warm-up ends at the service's first risk, its current condition's; the complete
+// risk of that evaluation arrives during the drive and counts as alternatives latency only,
+// not as a current risk published 7 s late.
+TEST(LatencyTracker, TheWarmUpEvaluationsCompleteRiskIsNotACurrentRisk) {
+  constexpr roll_advisor::TimeNs ms = 1'000'000;
+  constexpr roll_advisor::TimeNs t0 = 1'797'163'200'000'000'000LL;
+  LatencyTracker tracker;
+  roll_advisor::RollRisk risk;
+  risk.spectrum_stamp_ns = t0;
+  risk.nav_stamp_ns = t0 + 10 * ms;
+  risk.alternatives_evaluated = 0;
+  tracker.on_warmup_risk(risk);
+  risk.alternatives_evaluated = 10;
+  tracker.on_risk(risk, t0 + 7010 * ms);
+  EXPECT_EQ(tracker.risk_latency().count, 0);
+  const LatencySummary alternatives = tracker.alternatives_latency();
+  ASSERT_EQ(alternatives.count, 1);
+  EXPECT_DOUBLE_EQ(alternatives.max_ms, 7000.0);  // from the later of its inputs, the nav
+  // The next spectrum is a new trigger as usual.
+  risk.spectrum_stamp_ns = t0 + 60000 * ms;
+  risk.alternatives_evaluated = 0;
+  tracker.on_risk(risk, t0 + 60900 * ms);
+  EXPECT_EQ(tracker.risk_latency().count, 1);
+  EXPECT_DOUBLE_EQ(tracker.risk_latency().max_ms, 900.0);
+  EXPECT_EQ(tracker.spectrum_triggered(), 1);
+}
+
 }  // namespace
 }  // namespace sas::hil_rig

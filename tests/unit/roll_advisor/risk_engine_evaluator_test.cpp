@@ -8,6 +8,8 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cmath>
 #include <cstdio>
 
 #include "c11_motion_fixture.h"
@@ -107,6 +109,79 @@ TEST(RiskEngineEvaluator, TheCurrentRiskComesFirstThenTheCompleteOne) {
   stopped.request_stop();
   EXPECT_FALSE(evaluator.evaluate(head_sea_inputs(), stopped.get_token()));
   EXPECT_TRUE(current.empty());
+}
+
+// Issue 21: a +-90 deg fan with speed changes, thinned to live ensembles for the tracks the
+// screening clears (the only ones the advice may recommend), the nearest first: the live
+// alternatives are exactly the `live_alternatives` cheapest cleared tracks, and 0 keeps every
+// cleared one.
+TEST(RiskEngineEvaluator, LiveEnsemblesOnlyForTheNearestTracksTheScreeningClears) {
+  RiskEngineSettings settings = head_sea_settings();
+  RiskEngineEvaluator evaluator(c11_lc1(), "LC1", settings);
+  EvaluationInputs inputs = head_sea_inputs();
+  inputs.parameters.ensemble_size = 1;
+  inputs.parameters.horizon_s = 120.0;
+  inputs.parameters.alternative_heading_offsets_rad.clear();
+  for (double d = -90.0; d <= 90.0; d += 15.0)
+    if (d != 0.0) inputs.parameters.alternative_heading_offsets_rad.push_back(sas::deg_to_rad(d));
+  inputs.parameters.alternative_speed_offsets_m_s = {sas::kn_to_m_s(-4.6), sas::kn_to_m_s(4.0)};
+
+  // The cleared tracks and their costs, from the screening and the advice's cost directly.
+  const sas::risk::AssessedShip& ship = c11_lc1();
+  const sas::risk::MeasuredSea sea = [&] {
+    sas::risk::MeasuredSea m;
+    m.hs = 8.0;
+    m.tp = 13.0;
+    m.gamma = 7.0;
+    return m;
+  }();
+  const sas::risk::ShipTrackOverWater track{0.0, sas::kn_to_m_s(5.6)};
+  sas::risk::AlternativeSettings around;
+  around.heading_offsets_deg = {0.0};
+  for (double r : inputs.parameters.alternative_heading_offsets_rad)
+    around.heading_offsets_deg.push_back(sas::rad_to_deg(r));
+  around.speed_offsets_kn = {0.0, -4.6, 4.0};
+  const sas::risk::ScreeningWave wave = sas::risk::screening_wave(ship, sea);
+  std::vector<double> cleared_costs;
+  std::size_t flagged = 0;
+  for (const sas::risk::Alternative& a : sas::risk::alternatives_around(ship, track, around)) {
+    if (sas::risk::screen_parametric_roll(ship, wave, {sea, a.track},
+                                          settings.ensemble.damping_amplitude)
+            .parametric_roll_conditions) {
+      ++flagged;
+      continue;
+    }
+    cleared_costs.push_back(sas::risk::change_cost(a, settings.advice));
+  }
+  std::sort(cleared_costs.begin(), cleared_costs.end());
+  std::printf("%zu cleared, %zu flagged by the screening\n", cleared_costs.size(), flagged);
+  ASSERT_GT(cleared_costs.size(), 3U);
+  ASSERT_GT(flagged, 0U);
+
+  inputs.parameters.live_alternatives = 3;
+  std::optional<EvaluationResult> result = evaluator.evaluate(inputs, {});
+  ASSERT_TRUE(result);
+  EXPECT_EQ(result->risk.alternatives_evaluated, 3U);
+  ASSERT_EQ(result->live.size(), 4U);
+  std::vector<double> live_costs;
+  for (std::size_t i = 1; i < result->live.size(); ++i) {
+    const LiveTrack& t = result->live[i];
+    EXPECT_FALSE(sas::risk::screen_parametric_roll(ship, wave, {sea, {t.heading_rad, t.speed_m_s}},
+                                                   settings.ensemble.damping_amplitude)
+                     .parametric_roll_conditions);
+    sas::risk::Alternative a;
+    a.track = {t.heading_rad, t.speed_m_s};
+    a.heading_change_deg = sas::rad_to_deg(std::remainder(t.heading_rad, 2.0 * sas::kPi));
+    a.speed_change_kn = sas::m_s_to_kn(t.speed_m_s) - 5.6;
+    live_costs.push_back(sas::risk::change_cost(a, settings.advice));
+  }
+  std::sort(live_costs.begin(), live_costs.end());
+  for (std::size_t i = 0; i < 3; ++i) EXPECT_NEAR(live_costs[i], cleared_costs[i], 1e-9);
+
+  inputs.parameters.live_alternatives = 0;
+  result = evaluator.evaluate(inputs, {});
+  ASSERT_TRUE(result);
+  EXPECT_EQ(result->risk.alternatives_evaluated, cleared_costs.size());
 }
 
 TEST(RiskEngineEvaluator, AScreeningFindingAloneStillGetsAdvice) {

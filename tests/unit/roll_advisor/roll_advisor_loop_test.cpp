@@ -180,6 +180,59 @@ TEST(RollAdvisorLoop, NewerSpectrumCancelsARunningEvaluation) {
   EXPECT_NEAR(risks[0].condition.hs_m, 7.0, 1e-12);
 }
 
+// Issue 21: once an evaluation's current risk is out, newer input cancels its alternatives at
+// once, so the new current condition does not wait for them; this holds also for the
+// evaluation right after a cancellation, whose current-condition phase alone is protected
+// from the flood rule. (The fake holds every evaluation in its alternatives' phase: a risk
+// with alternatives never comes, so only cancellation lets the next one start.)
+TEST(RollAdvisorLoop, NewerInputCancelsTheAlternativesOfAnEvaluationWhoseCurrentRiskIsOut) {
+  Fixture f;
+  f.evaluator.progressive = true;
+  f.evaluator.hold_alternatives = true;
+  f.feed_all(30.0, 5.0);
+  const auto current_risks = [&f](std::size_t n) {
+    return f.sink.wait_until([n](auto& s) { return s.risks.size() >= n; });
+  };
+  ASSERT_TRUE(current_risks(1));
+  // Three newer spectra in turn, each after the previous one's current risk: each cancels the
+  // held alternatives (the second and third right after a cancellation) and gets its own
+  // current risk.
+  for (int i = 0; i < 3; ++i) {
+    f.clock.advance_s(1.0);
+    ASSERT_TRUE(f.advisor.on_wave_spectrum(spectrum_sample(f.now(), 6.0 + i)));
+    ASSERT_TRUE(current_risks(static_cast<std::size_t>(i) + 2)) << "spectrum " << i;
+    EXPECT_EQ(f.sink.copy(f.sink.risks).back().spectrum_stamp_ns, f.now());
+  }
+  f.advisor.stop();
+  EXPECT_GE(f.advisor.health().evaluations_cancelled, 3U);
+  for (const RollRisk& risk : f.sink.copy(f.sink.risks)) EXPECT_EQ(risk.alternatives_evaluated, 0U);
+}
+
+// Input that arrives while the evaluation after a cancellation is still on its current
+// condition waits for that risk (the flood rule), and then cancels its alternatives at once.
+TEST(RollAdvisorLoop, InputDuringAProtectedCurrentPhaseCancelsTheAlternativesAfterIt) {
+  Fixture f;
+  f.evaluator.progressive = true;
+  f.evaluator.hold_alternatives = true;
+  f.feed_all(30.0, 5.0);
+  ASSERT_TRUE(f.sink.wait_until([](auto& s) { return s.risks.size() >= 1; }));
+  f.evaluator.hold_current = true;  // the next evaluation stays on its current condition
+  f.clock.advance_s(1.0);
+  ASSERT_TRUE(f.advisor.on_wave_spectrum(spectrum_sample(f.now(), 6.0)));  // cancels the first
+  for (int i = 0; i < 5000 && f.evaluator.calls.load() < 2; ++i) std::this_thread::sleep_for(1ms);
+  ASSERT_EQ(f.evaluator.calls.load(), 2);
+  f.clock.advance_s(1.0);
+  ASSERT_TRUE(f.advisor.on_wave_spectrum(spectrum_sample(f.now(), 7.0)));  // waits: protected
+  const TimeNs newest = f.now();
+  f.evaluator.hold_current = false;
+  ASSERT_TRUE(f.sink.wait_until([newest](auto& s) {
+    return !s.risks.empty() && s.risks.back().spectrum_stamp_ns == newest;
+  }));
+  f.advisor.stop();
+  EXPECT_EQ(f.evaluator.calls.load(), 3);
+  EXPECT_GE(f.advisor.health().evaluations_cancelled, 2U);
+}
+
 TEST(RollAdvisorLoop, RejectionsAreCountedAndNamedInHealth) {
   Fixture f;
   f.feed_all(50.0);

@@ -8,6 +8,8 @@
 //    evaluated) does not count again;
 //  - alternatives latency: arrival of a complete risk (alternatives_evaluated > 0) - the same
 //    triggering input's publication;
+//  - a risk that arrives before the drive (on_warmup_risk) counts nowhere, but the complete
+//    risk of its evaluation that arrives during the drive counts as alternatives latency only;
 //  - input-to-alert latency: arrival of a roll alert that rises (first active, or a more urgent
 //    priority) - publication of the triggering input of the risk that raised it (the latest risk
 //    stamped no later than the alert's last change).
@@ -35,6 +37,8 @@ LatencySummary summarize_ms(std::vector<double> latencies_ms);
 class LatencyTracker {
  public:
   void on_risk(const roll_advisor::RollRisk& risk, roll_advisor::TimeNs arrival_ns);
+  /// A risk before the drive: no latency, but its evaluation's complete risk is known as such.
+  void on_warmup_risk(const roll_advisor::RollRisk& risk);
   void on_alert(const roll_advisor::Alert& alert, roll_advisor::TimeNs arrival_ns);
 
   LatencySummary risk_latency() const;

@@ -83,6 +83,8 @@ struct RiskParameters {
   unsigned ensemble_size = 20;
   std::vector<double> alternative_heading_offsets_rad;
   std::vector<double> alternative_speed_offsets_m_s;
+  /// Live ensembles for at most this many alternatives, the nearest the screening clears (0: all).
+  unsigned live_alternatives = 0;
   unsigned worker_threads = 1;
 };
 

@@ -2,7 +2,10 @@
 // track and of the alternatives around it (sas/risk/roll_ensemble.h, course_advice.h) on a few
 // threads, the parametric-roll screening (parametric_screening.h) and the nearest safe advice
 // that lowers the risk (with hysteresis on the last advice), converted to the service's
-// RollRisk. Built only when libs/risk is (SAS_HAVE_RISK).
+// RollRisk. Alternatives get a live ensemble only when the screening clears them (it flags
+// the tracks the advice may not recommend), the nearest first and at most
+// RiskParameters::live_alternatives of them, so that a wide fan (+-90 deg, the speed range)
+// fits the evaluation's budget. Built only when libs/risk is (SAS_HAVE_RISK).
 //
 // It assesses either one fixed sas::risk::AssessedShip (tests) or the current model of a
 // ShipModelSource (the service): a loading from rt/ship/loading is passed on to the source,
@@ -23,6 +26,7 @@
 
 #include "sas/risk/assessed_ship.h"
 #include "sas/risk/course_advice.h"
+#include "sas/risk/parametric_screening.h"
 #include "sas/risk/roll_ensemble.h"
 #include "sas/roll_advisor/risk_evaluator.h"
 #include "sas/roll_advisor/ship_model_source.h"
@@ -58,6 +62,13 @@ class RiskEngineEvaluator final : public RiskEvaluator {
                                                 const std::string& loading_name,
                                                 const EvaluationInputs& inputs,
                                                 std::stop_token stop) const;
+  // Of the alternatives `around`, those given a live ensemble: cleared by the screening, the
+  // nearest first (by the advice's change cost), at most `limit` (0: all).
+  std::vector<risk::Alternative> live_alternatives(const risk::AssessedShip& ship,
+                                                   const risk::ScreeningWave& wave,
+                                                   const risk::MeasuredSea& sea,
+                                                   std::vector<risk::Alternative> around,
+                                                   unsigned limit, double damping_amplitude) const;
 
   // The track advised by the last finished evaluation, for the advice's hysteresis
   // (risk::choose_advice): evaluations are const and may overlap a superseded one.
