@@ -8,8 +8,9 @@ if(SAS_BENCH_SOURCES)
     target_link_libraries(sas_bench PRIVATE sas::roll_advisor sas::dds_common)
   endif()
   # Benchmarks are measured by hand (build/bin/sas_bench); ctest only checks that they run.
-  # The database builds (tens of seconds each) are left out of the smoke run.
+  # The database builds (tens of seconds each) and the service evaluation with its shipboard
+  # configuration (20 evaluations of seconds each) are left out of the smoke run.
   add_test(NAME bench_smoke COMMAND sas_bench --benchmark_min_time=0.01
-                                    --benchmark_filter=-HydroDatabase)
+                                    --benchmark_filter=-HydroDatabase|ServiceEvaluationDefaultConfig)
   set_tests_properties(bench_smoke PROPERTIES LABELS bench)
 endif()
