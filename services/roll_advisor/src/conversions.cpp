@@ -264,6 +264,12 @@ Converted<WaveSpectrum> from_dds(const sd::WaveSpectrumV1& sample) {
     check.fail("no energy: no partitions and no binned spectrum");
   } else if (!(energy_hs2 > 0.0) && !binned_energy) {
     check.fail("no energy: every partitions[].hs_m is 0 and no binned density is > 0");
+  } else if (!(energy_hs2 > 0.0)) {
+    // The ensemble realises a parametric sea (its dominant partition): a spectrum of bins alone
+    // would replace the last assessable sea state with one that every evaluation fails on.
+    check.fail(
+        "no parametric partition with energy (hs_m > 0): a spectrum of bins alone is "
+        "not assessed, so the last assessable sea state is kept");
   }
   return result(check, std::move(spectrum));
 }

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <atomic>
 #include <cmath>
+#include <cstdio>
 #include <exception>
 #include <functional>
 #include <mutex>
@@ -43,8 +44,8 @@ RollRisk to_risk(const risk::AssessedShip& ship, const std::string& loading_name
                  const risk::RollRisk& now, const risk::ParametricScreening& screening,
                  double horizon_s) {
   RollRisk out;
-  out.condition.heading_rad = inputs.nav.heading_rad;
-  out.condition.speed_m_s = inputs.nav.speed_m_s();
+  out.condition.heading_rad = now.condition.track.heading;
+  out.condition.speed_m_s = now.condition.track.speed;  // as assessed (clamped to the database)
   out.condition.loading_name = loading_name;
   out.condition.gm_m = ship.loading().gm;  // the ship assessed (a new one may be building)
   out.condition.natural_roll_period_s = ship.natural_roll_period();
@@ -66,7 +67,21 @@ RollRisk to_risk(const risk::AssessedShip& ship, const std::string& loading_name
   return out;
 }
 
+std::string speed_caution(double reported, double assessed, const risk::AssessedShip& ship) {
+  char text[160];
+  std::snprintf(text, sizeof text,
+                "speed %.1f kn outside the database's %.1f-%.1f kn: assessed at %.1f kn",
+                m_s_to_kn(reported), m_s_to_kn(ship.min_speed()), m_s_to_kn(ship.max_speed()),
+                m_s_to_kn(assessed));
+  return text;
+}
+
 }  // namespace
+
+void RiskEngineEvaluator::remember_speed_caution(std::string caution) const {
+  const std::lock_guard lock(caution_mutex_);
+  speed_caution_ = std::move(caution);
+}
 
 std::vector<risk::Alternative> RiskEngineEvaluator::live_alternatives(
     const risk::AssessedShip& ship, const risk::ScreeningWave& wave, const risk::MeasuredSea& sea,
@@ -109,7 +124,16 @@ RiskEngineEvaluator::~RiskEngineEvaluator() {
 }
 
 EvaluatorStatus RiskEngineEvaluator::status() const {
-  if (source_ == nullptr) return {};
+  std::string caution;
+  {
+    const std::lock_guard lock(caution_mutex_);
+    caution = speed_caution_;
+  }
+  if (source_ == nullptr) {
+    EvaluatorStatus fixed;
+    fixed.reason = caution;
+    return fixed;
+  }
   const ShipModelSource::Status model = source_->status();
   EvaluatorStatus out;
   out.ready = model.ready;
@@ -123,6 +147,7 @@ EvaluatorStatus RiskEngineEvaluator::status() const {
   add(model.failed.empty() ? "" : "no ship model: " + model.failed);
   add(model.rejected);
   add(model.building);
+  add(caution);
   out.reason = reason;
   return out;
 }
@@ -160,7 +185,14 @@ std::optional<EvaluationResult> RiskEngineEvaluator::evaluate_ship(const risk::A
                                                                    const EvaluationInputs& inputs,
                                                                    std::stop_token stop) const {
   const risk::MeasuredSea sea = measured_sea(inputs.spectrum);
-  const risk::ShipTrackOverWater track{inputs.nav.heading_rad, inputs.nav.speed_m_s()};
+  // A speed the navigation may report but the database does not reach (issue 25: 21 kn
+  // against 20 kn) is assessed at the nearest speed it has, with a caution in health, rather
+  // than failing every evaluation while it lasts; the risk names the speed assessed.
+  const double speed = std::clamp(inputs.nav.speed_m_s(), ship.min_speed(), ship.max_speed());
+  remember_speed_caution(speed == inputs.nav.speed_m_s()
+                             ? std::string()
+                             : speed_caution(inputs.nav.speed_m_s(), speed, ship));
+  const risk::ShipTrackOverWater track{inputs.nav.heading_rad, speed};
   const risk::AssessedCondition current{sea, track};
   risk::EnsembleSettings ensemble = settings_.ensemble;
   ensemble.horizon = inputs.parameters.horizon_s;

@@ -169,6 +169,27 @@ void RollAdvisor::on_alert_command(const sas::dds::AlertCommandV1& sample) {
   const TimeNs now = clock_.now();
   {
     std::lock_guard lock(mutex_);
+    if (converted) {
+      // A command is as perishable as a navigation sample (issue 25: an acknowledgement
+      // stamped 1 ns after the epoch was taken): older than the nav limit, or further ahead
+      // than the future-stamp limit, it is not an operator's action of now.
+      const double age_s = ns_to_seconds(now - converted.value->stamp_ns);
+      if (age_s > settings_.staleness.nav_s) {
+        converted.rejection = sas::detail::concat(
+            dds_common::kAlertCommandTopic, ": stale: stamp_utc_ns ", converted.value->stamp_ns,
+            " is ", age_s, " s old, limit ", settings_.staleness.nav_s, " s");
+        converted.value.reset();
+      } else if (-age_s > settings_.staleness.max_future_s) {
+        converted.rejection = sas::detail::concat(
+            dds_common::kAlertCommandTopic, ": stamp_utc_ns ", converted.value->stamp_ns, " is ",
+            -age_s, " s in the future, limit ", settings_.staleness.max_future_s, " s");
+        converted.value.reset();
+      } else if (std::string refusal = command_rate_refusal_locked(converted.value->source, now);
+                 !refusal.empty()) {
+        converted.rejection = std::move(refusal);
+        converted.value.reset();
+      }
+    }
     if (!converted) {
       ++command_health_.rejected;
       command_health_.last_rejection = converted.rejection;
@@ -185,6 +206,30 @@ void RollAdvisor::on_alert_command(const sas::dds::AlertCommandV1& sample) {
       alert_logic_->on_command(*converted.value, now, alerts_);
     }
   });
+}
+
+std::string RollAdvisor::command_rate_refusal_locked(const std::string& source, TimeNs now) {
+  // An operator presses a few keys a second; a display repeats a request now and then.
+  constexpr int kPerSourceLimit = 10;  // commands per second from one claimed source
+  constexpr int kAllLimit = 40;        // in all: the source is only a claim (issue 25 item 1)
+  constexpr std::size_t kSourcesKept = 64;
+  const auto count_in = [now](CommandWindow& window) {
+    if (now - window.start_ns >= static_cast<TimeNs>(kNsPerSecond) || now < window.start_ns)
+      window = {now, 0};
+    return ++window.count;
+  };
+  // Per source first, so that one flooding source does not use up what the others may send.
+  if (command_windows_.size() >= kSourcesKept && !command_windows_.contains(source))
+    command_windows_.clear();  // a sender inventing names: the limit in all still holds
+  if (count_in(command_windows_[source]) > kPerSourceLimit) {
+    return sas::detail::concat(dds_common::kAlertCommandTopic, ": rate limit: more than ",
+                               kPerSourceLimit, " alert commands within 1 s from \"", source, "\"");
+  }
+  if (count_in(all_commands_window_) > kAllLimit) {
+    return sas::detail::concat(dds_common::kAlertCommandTopic, ": rate limit: more than ",
+                               kAllLimit, " alert commands within 1 s");
+  }
+  return {};
 }
 
 void RollAdvisor::on_deadline_missed(Input input) {

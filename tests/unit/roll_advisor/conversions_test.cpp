@@ -98,13 +98,20 @@ TEST(RollAdvisorConversions, SpectrumWithoutEnergyOrWithBadFieldsIsRejected) {
   EXPECT_NE(from_dds(sample).rejection.find("binned.density_m2_s_rad2 must hold 2 x 1"),
             std::string::npos);
 
-  // A binned spectrum alone carries energy when one density is > 0.
+  // Issue 25 (2): a binned spectrum alone carries energy when one density is > 0, but the
+  // ensemble cannot assess it (it realises the dominant parametric partition): refused, so
+  // that it does not replace the last assessable sea state.
   sample.partitions().clear();
   sample.spectrum_type(sas::dds::SPECTRUM_TYPE_BINNED);
   sample.binned().density_m2_s_rad2({0.0, 2.0});
-  const Converted<WaveSpectrum> binned = from_dds(sample);
-  ASSERT_TRUE(binned) << binned.rejection;
-  EXPECT_EQ(binned.value->binned->density_m2_s_rad2.size(), 2U);
+  EXPECT_EQ(from_dds(sample).rejection,
+            "rt/env/wave_spectrum: no parametric partition with energy (hs_m > 0): a spectrum of "
+            "bins alone is not assessed, so the last assessable sea state is kept");
+  // With a parametric partition beside the bins it is taken, bins and all.
+  sample.partitions().push_back(spectrum_sample(kTestEpoch, 3.0).partitions()[0]);
+  const Converted<WaveSpectrum> both = from_dds(sample);
+  ASSERT_TRUE(both) << both.rejection;
+  EXPECT_EQ(both.value->binned->density_m2_s_rad2.size(), 2U);
 }
 
 // Issue 25: what the IDL bounds (4 partitions, 128 x 72 bins, 9216 densities) and what no sea

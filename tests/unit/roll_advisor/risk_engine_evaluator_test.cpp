@@ -184,6 +184,29 @@ TEST(RiskEngineEvaluator, LiveEnsemblesOnlyForTheNearestTracksTheScreeningClears
   EXPECT_EQ(result->risk.alternatives_evaluated, cleared_costs.size());
 }
 
+// Issue 25 (2): a speed the navigation may report but the database does not reach (20 kn
+// against the fixture's 0-16 kn) is assessed at 16 kn with a caution in the evaluator's
+// status (health: degraded), not a failed evaluation; back in range the caution goes.
+TEST(RiskEngineEvaluator, ASpeedAboveTheDatabaseIsAssessedAtItsTopSpeedWithACaution) {
+  RiskEngineEvaluator evaluator(c11_lc1(), "LC1", head_sea_settings());
+  EvaluationInputs inputs = head_sea_inputs();
+  inputs.parameters.ensemble_size = 1;
+  inputs.parameters.horizon_s = 120.0;
+  inputs.parameters.alternative_speed_offsets_m_s.clear();
+  inputs.nav = *from_dds(test::nav_sample(test::kTestEpoch, 0.0, 20.0)).value;
+  std::optional<EvaluationResult> result = evaluator.evaluate(inputs, {});
+  ASSERT_TRUE(result);
+  EXPECT_NEAR(sas::m_s_to_kn(result->risk.condition.speed_m_s), 16.0, 1e-9);
+  EXPECT_EQ(evaluator.status().reason,
+            "speed 20.0 kn outside the database's 0.0-16.0 kn: assessed at 16.0 kn");
+  EXPECT_TRUE(evaluator.status().ready);
+  inputs.nav = *from_dds(test::nav_sample(test::kTestEpoch, 0.0, 12.0)).value;
+  result = evaluator.evaluate(inputs, {});
+  ASSERT_TRUE(result);
+  EXPECT_NEAR(sas::m_s_to_kn(result->risk.condition.speed_m_s), 12.0, 1e-9);
+  EXPECT_EQ(evaluator.status().reason, "");
+}
+
 TEST(RiskEngineEvaluator, AScreeningFindingAloneStillGetsAdvice) {
   // The ensemble calls the track safe (p95 below a 30 deg warning roll) but the screening flags
   // it, and the roll alert policy warns on the screening: the bridge must still be told which

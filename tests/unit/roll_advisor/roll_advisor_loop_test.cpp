@@ -233,6 +233,76 @@ TEST(RollAdvisorLoop, InputDuringAProtectedCurrentPhaseCancelsTheAlternativesAft
   EXPECT_GE(f.advisor.health().evaluations_cancelled, 2U);
 }
 
+// Issue 25 (1): an alert command stamped 1 ns after the epoch, or further ahead than the
+// future-stamp limit, is refused as not an operator's action of now, named in health and never
+// reaches the alert logic; one stamped now is taken.
+TEST(RollAdvisorLoop, StaleOrFutureAlertCommandsAreRefused) {
+  Fixture f;
+  f.clock.advance_s(60.0);
+  const auto command = [](TimeNs stamp) {
+    sas::dds::AlertCommandV1 c;
+    c.stamp_utc_ns(static_cast<unsigned long long>(stamp));
+    c.command(sas::dds::ALERT_COMMAND_ACKNOWLEDGE);
+    c.id(3001);
+    c.instance(1);
+    c.source("bridge-1");
+    return c;
+  };
+  const auto commands = [&f] {
+    f.advisor.publish_health_now();
+    return input(f.sink.copy(f.sink.healths).back(), "rt/bam/alert_commands");
+  };
+  f.advisor.on_alert_command(command(1));
+  EXPECT_EQ(commands().rejected, 1U);
+  EXPECT_NE(commands().last_rejection.find("rt/bam/alert_commands: stale: stamp_utc_ns 1 is "),
+            std::string::npos)
+      << commands().last_rejection;
+  f.advisor.on_alert_command(command(f.now() + 3'000'000'000LL));  // 3 s ahead, limit 2 s
+  EXPECT_EQ(commands().rejected, 2U);
+  EXPECT_NE(commands().last_rejection.find("s in the future, limit 2 s"), std::string::npos)
+      << commands().last_rejection;
+  EXPECT_EQ(f.alerts.commands.load(), 0);
+  f.advisor.on_alert_command(command(f.now() - 1'000'000'000LL));  // 1 s old: an operator's
+  EXPECT_EQ(commands().accepted, 1U);
+  EXPECT_EQ(f.alerts.commands.load(), 1);
+}
+
+// Issue 25 (7): alert commands are limited per claimed source (10 within a second) and in all
+// (40: the source is only a claim), refused beyond with the reason in health, and taken again
+// in the next second. Each taken command reaches the alert logic, no refused one does.
+TEST(RollAdvisorLoop, AlertCommandsAreRateLimitedPerSourceAndInAll) {
+  Fixture f;
+  const auto repeat_request = [&f](const std::string& source) {
+    sas::dds::AlertCommandV1 c;
+    c.stamp_utc_ns(static_cast<unsigned long long>(f.now()));
+    c.command(sas::dds::ALERT_COMMAND_REQUEST_REPEAT);
+    c.id(3001);
+    c.instance(0);
+    c.source(source);
+    f.advisor.on_alert_command(c);
+  };
+  const auto commands = [&f] {
+    f.advisor.publish_health_now();
+    return input(f.sink.copy(f.sink.healths).back(), "rt/bam/alert_commands");
+  };
+  for (int i = 0; i < 12; ++i) repeat_request("bridge-1");
+  EXPECT_EQ(commands().accepted, 10U);
+  EXPECT_EQ(commands().rejected, 2U);
+  EXPECT_EQ(commands().last_rejection,
+            "rt/bam/alert_commands: rate limit: more than 10 alert commands within 1 s from "
+            "\"bridge-1\"");
+  // Other names get their own ten, up to 40 in all.
+  for (int i = 0; i < 40; ++i) repeat_request("display-" + std::to_string(i % 4));
+  EXPECT_EQ(commands().accepted, 40U);
+  EXPECT_EQ(commands().last_rejection,
+            "rt/bam/alert_commands: rate limit: more than 40 alert commands within 1 s");
+  EXPECT_EQ(f.alerts.commands.load(), 40);
+  f.clock.advance_s(1.0);
+  repeat_request("bridge-1");
+  EXPECT_EQ(commands().accepted, 41U);
+  EXPECT_EQ(f.alerts.commands.load(), 41);
+}
+
 TEST(RollAdvisorLoop, RejectionsAreCountedAndNamedInHealth) {
   Fixture f;
   f.feed_all(50.0);

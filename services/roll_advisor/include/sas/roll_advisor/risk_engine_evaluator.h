@@ -15,8 +15,9 @@
 //
 // The sea is the DOMINANT partition of the spectrum (largest Hs) as a parametric sea: JONSWAP
 // (gamma from the message), Pierson-Moskowitz as JONSWAP with gamma 1, Bretschneider as ITTC;
-// cos-2s spreading exponent s > 0 becomes the circular spread sqrt(2 / (s + 1)). A binned-only
-// spectrum is refused (sas::InputError: counted as a failed evaluation).
+// cos-2s spreading exponent s > 0 becomes the circular spread sqrt(2 / (s + 1)). A spectrum of
+// bins alone is refused on receipt (conversions.cpp), so the last assessable one is kept; should
+// one reach the evaluator it is an sas::InputError (a failed evaluation).
 #pragma once
 
 #include <functional>
@@ -69,6 +70,12 @@ class RiskEngineEvaluator final : public RiskEvaluator {
                                                    const risk::MeasuredSea& sea,
                                                    std::vector<risk::Alternative> around,
                                                    unsigned limit, double damping_amplitude) const;
+
+  // The last evaluation's caution on a speed outside the database ("" when inside), for
+  // status(): the health report's reason, the service degraded while it lasts.
+  void remember_speed_caution(std::string caution) const;
+  mutable std::mutex caution_mutex_;
+  mutable std::string speed_caution_;
 
   // The track advised by the last finished evaluation, for the advice's hysteresis
   // (risk::choose_advice): evaluations are const and may overlap a superseded one.

@@ -11,6 +11,7 @@
 #include <condition_variable>
 #include <cstdint>
 #include <functional>
+#include <map>
 #include <memory>
 #include <mutex>
 #include <optional>
@@ -152,6 +153,16 @@ class RollAdvisor {
   std::chrono::steady_clock::time_point busy_since_{};
 
   InputHealth command_health_;  // rt/bam/alert_commands
+  // Alert commands per fixed one-second window, per claimed source and in all (issue 25: 2 000
+  // repeat requests gave 13 951 alert samples); beyond the limits they are refused.
+  struct CommandWindow {
+    TimeNs start_ns = 0;
+    int count = 0;
+  };
+  std::map<std::string, CommandWindow> command_windows_;
+  CommandWindow all_commands_window_;
+  // "" when the command may be taken now, else why not.
+  std::string command_rate_refusal_locked(const std::string& source, TimeNs now);
   // Counters at the previous health report: what changed within the period.
   std::uint64_t reported_rejected_[kInputCount + 1] = {};
   std::uint64_t reported_accepted_[kInputCount] = {};
