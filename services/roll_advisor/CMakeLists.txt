@@ -8,7 +8,7 @@ add_library(sas_roll_advisor src/clock.cpp src/inputs.cpp src/conversions.cpp
 add_library(sas::roll_advisor ALIAS sas_roll_advisor)
 target_include_directories(sas_roll_advisor PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(sas_roll_advisor PUBLIC sas::dds_types sas::dds_common sas::core
-                                       PRIVATE sas::io sas_proto spdlog::spdlog sas_warnings)
+                                       PRIVATE sas::io sas_proto spdlog::spdlog ZLIB::ZLIB sas_warnings)
 
 add_executable(roll_advisor src/main.cpp)
 target_link_libraries(roll_advisor PRIVATE sas::roll_advisor sas::dds_common sas::core sas::io CLI11::CLI11

@@ -2,8 +2,10 @@
 
 #include <fcntl.h>
 #include <unistd.h>
+#include <zlib.h>
 
 #include <cerrno>
+#include <cmath>
 #include <cstdint>
 #include <cstring>
 #include <fstream>
@@ -12,6 +14,7 @@
 #include <string>
 
 #include "sas/core/check.h"
+#include "sas/core/units.h"
 #include "service_state.pb.h"
 
 namespace sas::roll_advisor {
@@ -109,6 +112,20 @@ Enum checked_enum(const std::string& origin, const char* field, int value, bool 
   return static_cast<Enum>(value);
 }
 
+// An angle of a record, as the service keeps it: in [0, 2 pi) (NaN only where `may_be_nan`).
+// A live sample's angle is wrapped on receipt, so anything else was not written by the service.
+void check_angle(const std::string& origin, const char* field, double angle, bool may_be_nan) {
+  if (may_be_nan && std::isnan(angle)) return;
+  SAS_THROW_UNLESS(std::isfinite(angle) && angle >= 0.0 && angle < 2.0 * kPi, origin, ": ", field,
+                   " must be in [0, 2 pi) rad, got ", angle);
+}
+
+std::uint32_t crc32_of(const std::string& bytes) {
+  return static_cast<std::uint32_t>(::crc32(::crc32(0L, Z_NULL, 0),
+                                            reinterpret_cast<const Bytef*>(bytes.data()),
+                                            static_cast<uInt>(bytes.size())));
+}
+
 void check_stamp(const std::string& origin, const char* field, std::int64_t stamp) {
   SAS_THROW_UNLESS(stamp > 0, origin, ": ", field, " must be > 0 ns, got ", stamp);
 }
@@ -119,6 +136,8 @@ NavState from_record(const std::string& origin, const state_pb::NavStateRecord& 
   nav.stamp_ns = in.stamp_utc_ns();
   nav.receive_ns = in.receive_utc_ns();
   nav.source = in.source();
+  check_angle(origin, "nav.heading_rad", in.heading_rad(), false);
+  check_angle(origin, "nav.course_over_ground_rad", in.course_over_ground_rad(), true);
   nav.heading_rad = in.heading_rad();
   nav.speed_through_water_m_s = in.speed_through_water_m_s();
   nav.speed_over_ground_m_s = in.speed_over_ground_m_s();
@@ -147,6 +166,8 @@ WaveSpectrum from_record(const std::string& origin, const state_pb::WaveSpectrum
                                         state_pb::WavePartitionRecord::Kind_IsValid);
     partition.hs_m = record.hs_m();
     partition.tp_s = record.tp_s();
+    check_angle(origin, "spectrum.partitions.mean_direction_from_rad",
+                record.mean_direction_from_rad(), false);
     partition.mean_direction_from_rad = record.mean_direction_from_rad();
     partition.spreading_exponent = record.spreading_exponent();
     partition.jonswap_gamma = record.jonswap_gamma();
@@ -270,6 +291,11 @@ void write_durable_state(const fs::path& file, const DurableState& state) {
   if (!message.SerializeToString(&bytes)) {
     throw std::runtime_error("durable state: cannot serialise the state for " + file.string());
   }
+  message.set_checksum_crc32(crc32_of(bytes));
+  bytes.clear();
+  if (!message.SerializeToString(&bytes)) {
+    throw std::runtime_error("durable state: cannot serialise the state for " + file.string());
+  }
   // Same folder, so the rename is atomic; the folder is synced so the rename survives a crash.
   const fs::path temporary = file.string() + ".tmp";
   write_synced(temporary, bytes);
@@ -296,6 +322,14 @@ std::optional<DurableState> read_durable_state(const fs::path& file) {
   SAS_THROW_UNLESS(message.schema_version() == kDurableStateSchemaVersion, origin,
                    ": schema_version ", message.schema_version(), " is not supported (expected ",
                    kDurableStateSchemaVersion, ")");
+  if (message.has_checksum_crc32()) {
+    state_pb::RollAdvisorState unsummed = message;
+    unsummed.clear_checksum_crc32();
+    const std::uint32_t crc = crc32_of(unsummed.SerializeAsString());
+    SAS_THROW_UNLESS(crc == message.checksum_crc32(), origin, ": checksum_crc32 ",
+                     message.checksum_crc32(), " does not match the content's ", crc,
+                     " (the file is corrupt)");
+  }
   DurableState state;
   state.saved_ns = message.saved_utc_ns();
   if (message.has_nav()) state.nav = from_record(origin, message.nav());

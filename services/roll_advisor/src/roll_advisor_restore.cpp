@@ -3,6 +3,8 @@
 // Apart from roll_advisor.cpp so the service loop stays readable.
 #include "sas/roll_advisor/roll_advisor.h"
 
+#include "sas/roll_advisor/conversions.h"
+
 namespace sas::roll_advisor {
 
 int RollAdvisor::restore(const DurableState& state) {
@@ -18,16 +20,25 @@ int RollAdvisor::restore(const DurableState& state) {
       return age_s <= limit_s && -age_s <= limits.max_future_s;
     };
     InputStore store(limits);
-    if (state.nav && fresh(state.nav->stamp_ns, limits.nav_s) &&
+    // Checked as a live sample is (issue 25: a file that parses may hold heading 100 rad, a NaN
+    // or -5 m/s): through the DDS form and its validation. A refused one is not restored and is
+    // counted as a rejection of its input, with the reason, so health and the invalid-input
+    // alert say the state file held it.
+    const auto valid = [&](Input input, const auto& value) {
+      const auto checked = from_dds(to_dds(value));
+      if (!checked) store.reject(input, "restored state: " + checked.rejection, now);
+      return static_cast<bool>(checked);
+    };
+    if (state.nav && fresh(state.nav->stamp_ns, limits.nav_s) && valid(Input::kNav, *state.nav) &&
         store.offer(*state.nav, now).empty()) {
       ++restored;
     }
     if (state.spectrum && fresh(state.spectrum->stamp_ns, limits.wave_spectrum_s) &&
-        store.offer(*state.spectrum, now).empty()) {
+        valid(Input::kWaveSpectrum, *state.spectrum) && store.offer(*state.spectrum, now).empty()) {
       ++restored;
     }
     if (state.loading && fresh(state.loading->stamp_ns, limits.loading_s) &&
-        store.offer(*state.loading, now).empty()) {
+        valid(Input::kLoading, *state.loading) && store.offer(*state.loading, now).empty()) {
       ++restored;
     } else if (store_.loading()) {
       // The configuration's initial loading stays, held as before (not a sample: the ship's

@@ -7,6 +7,7 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <limits>
 #include <string>
 
@@ -203,6 +204,41 @@ TEST(DurableStateFile, CorruptOrForeignFilesAreRefusedNamingTheFileAndField) {
   std::ofstream(unstamped, std::ios::binary) << message.SerializeAsString();
   EXPECT_NE(error_of(unstamped).find("nav.stamp_utc_ns must be > 0 ns, got 0"), std::string::npos)
       << error_of(unstamped);
+}
+
+// Issue 25 (5): one flipped bit that still parses (the swell's Hs 6 -> 2 m: bit 4 of the
+// double's seventh byte, 0x18 -> 0x08) is found by the file's CRC-32 and refused, naming the
+// file; a record angle no service writes (heading 100 rad) is refused naming the field.
+TEST(DurableStateFile, AFlippedBitOrAnImpossibleAngleIsRefused) {
+  const fs::path file = temp_file("flipped.state");
+  write_durable_state(file, full_state());
+  std::string bytes;
+  {
+    std::ifstream in(file, std::ios::binary);
+    bytes.assign(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+  }
+  const std::string six("\x00\x00\x00\x00\x00\x00\x18\x40", 8);  // 6.0, little-endian
+  const std::size_t at = bytes.find(six);
+  ASSERT_NE(at, std::string::npos);
+  bytes[at + 6] = '\x08';  // 2.0
+  std::ofstream(file, std::ios::binary | std::ios::trunc) << bytes;
+  sas::state::v1::RollAdvisorState parsed;
+  ASSERT_TRUE(parsed.ParseFromString(bytes));  // it still parses: only the checksum tells
+  EXPECT_NE(error_of(file).find(file.string() + ": checksum_crc32 "), std::string::npos)
+      << error_of(file);
+  EXPECT_NE(error_of(file).find("(the file is corrupt)"), std::string::npos);
+
+  DurableState impossible = full_state();
+  impossible.nav->heading_rad = 100.0;
+  write_durable_state(file, impossible);
+  EXPECT_NE(error_of(file).find("nav.heading_rad must be in [0, 2 pi) rad, got 100"),
+            std::string::npos)
+      << error_of(file);
+  impossible.nav->heading_rad = kNaN;
+  write_durable_state(file, impossible);
+  EXPECT_NE(error_of(file).find("nav.heading_rad must be in [0, 2 pi) rad, got nan"),
+            std::string::npos)
+      << error_of(file);
 }
 
 }  // namespace

@@ -88,6 +88,34 @@ DurableState inputs_at(TimeNs nav_ns, TimeNs spectrum_ns, TimeNs loading_ns) {
   return state;
 }
 
+// Issue 25 (5): restored inputs are checked as live samples are. A file that parses but holds
+// -5 m/s, or a spectrum steeper than breaking waves, brings that input back not at all; the
+// refusal is counted for the input with its reason (health, and the invalid-input alert).
+TEST(DurableStateRestore, ARestoredValueOutsidePhysicsIsRefusedAndReported) {
+  ManualClock clock(kTestEpoch);
+  test::FakeEvaluator evaluator;
+  test::RecordingSink sink;
+  RollAdvisor advisor(settings(), clock, evaluator, sink, sink);
+  DurableState state =
+      inputs_at(kTestEpoch - kSecond, kTestEpoch - 60 * kSecond, kTestEpoch - 3600 * kSecond);
+  state.nav->speed_through_water_m_s = -5.0;
+  state.spectrum->partitions[0].tp_s = 2.0;  // Hs 6 m at Tp 2 s: Hs / L_p = 0.96
+  EXPECT_EQ(advisor.restore(state), 1);      // the loading only
+  const HealthReport health = advisor.health();
+  EXPECT_EQ(health.inputs[0].state, InputState::kMissing);
+  EXPECT_EQ(health.inputs[0].rejected, 1U);
+  EXPECT_NE(health.inputs[0].last_rejection.find(
+                "restored state: rt/nav/state: speed_through_water_kn must be in [0, "),
+            std::string::npos)
+      << health.inputs[0].last_rejection;
+  EXPECT_EQ(health.inputs[1].state, InputState::kMissing);
+  EXPECT_NE(health.inputs[1].last_rejection.find("steeper than breaking waves"), std::string::npos)
+      << health.inputs[1].last_rejection;
+  const DurableState now = advisor.durable_inputs();
+  EXPECT_FALSE(now.nav.has_value());
+  EXPECT_FALSE(now.spectrum.has_value());
+}
+
 TEST(DurableStateRestore, OnlyFreshInputsComeBackAndThenTheyAreEvaluated) {
   ManualClock clock(kTestEpoch);
   test::FakeEvaluator evaluator;
