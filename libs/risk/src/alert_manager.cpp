@@ -76,7 +76,8 @@ const Alert* AlertManager::find(const AlertKey& key) const {
 }
 
 void AlertManager::touch(Alert& alert, std::int64_t now_ns) {
-  ++alert.revision;
+  // 1..99 and then 1 again, as alert.idl and IEC 61924-2's ALF revision counter have it.
+  alert.revision = alert.revision >= 99 ? 1 : alert.revision + 1;
   alert.last_change_ns = now_ns;
   ++change_count_;
 }

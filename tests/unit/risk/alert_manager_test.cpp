@@ -42,6 +42,30 @@ TEST(AlertManager, RaiseAcknowledgeRectifyGoesToNormal) {
   EXPECT_EQ(m.find({100, 1})->last_change_ns, kT0 + 2 * kSecond);
 }
 
+// Issue 25 (8): the revision counter wraps as alert.idl says, 99 -> 1 (never 0 or 100).
+TEST(AlertManager, TheRevisionWrapsFrom99To1) {
+  AlertManager m;
+  std::int64_t now = kT0;
+  m.raise(warning(), now);  // revision 1, active unacknowledged
+  // The condition goes and comes back: rectified unacknowledged, active again, one revision
+  // each.
+  for (int i = 0; i < 500 && m.find({100, 1})->revision < 99; ++i) {
+    now += kSecond;
+    if (state(m) == AlertState::kActiveUnacknowledged)
+      m.rectify({100, 1}, now);
+    else
+      m.raise(warning(), now);
+  }
+  ASSERT_EQ(m.find({100, 1})->revision, 99u);
+  const AlertState before = state(m);
+  if (before == AlertState::kActiveUnacknowledged)
+    m.rectify({100, 1}, now + kSecond);
+  else
+    m.raise(warning(), now + kSecond);
+  EXPECT_NE(state(m), before);
+  EXPECT_EQ(m.find({100, 1})->revision, 1u);
+}
+
 TEST(AlertManager, RectifiedUnacknowledgedNeedsAnAcknowledgementOrComesBack) {
   AlertManager m;
   m.raise(warning(), kT0);

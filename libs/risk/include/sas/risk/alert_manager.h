@@ -26,7 +26,8 @@
 // (MSC.302: category A alerts need the decision support at the task station; for parametric
 // roll, the polar and the advice).
 // Every change increments the alert's revision counter (kept across occurrences of the same
-// id and instance) and sets its time of last change. Times are UTC [ns], non-decreasing.
+// id and instance; 1..99, then 1 again) and sets its time of last change. Times are UTC [ns],
+// non-decreasing.
 #pragma once
 
 #include <cstdint>
@@ -80,7 +81,7 @@ struct Alert {
   AlertPriority priority = AlertPriority::kWarning;
   AlertCategory category = AlertCategory::kB;
   AlertState state = AlertState::kNormal;
-  std::uint32_t revision = 0;                     ///< + 1 on every change
+  std::uint32_t revision = 0;                     ///< + 1 on every change, 99 -> 1
   std::uint32_t escalation_count = 0;             ///< escalations since it last became active
   std::int64_t last_change_ns = 0;                ///< UTC [ns]
   std::int64_t unacknowledged_since_ns = 0;       ///< start of the escalation clock
