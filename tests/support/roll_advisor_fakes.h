@@ -49,6 +49,7 @@ class FakeEvaluator final : public RiskEvaluator {
     risk.recommendation =
         Recommendation{inputs.nav.heading_rad + 0.5, inputs.nav.speed_m_s(), 0.05};
     risk.ensemble_size = inputs.parameters.ensemble_size;
+    risk.initial_loading_assessed = initial_loading_assessed.load();
     if (progressive.load()) {
       // The current condition first (no advice, no alternatives), then the complete risk.
       RollRisk current = risk;
@@ -92,6 +93,7 @@ class FakeEvaluator final : public RiskEvaluator {
   std::atomic<bool> progressive{false};        // hand the current risk on before the complete one
   std::atomic<bool> hold_alternatives{false};  // progressive: no complete risk while set
   std::atomic<bool> hold_current{false};       // progressive: no current risk while set
+  std::atomic<bool> initial_loading_assessed{false};  // as a ship still on the config's loading
   std::atomic<int> calls{0};
   std::mutex callback_mutex;
   std::function<void(const RollRisk&)> on_current;

@@ -39,14 +39,18 @@ risk::MeasuredSea measured_sea(const WaveSpectrum& spectrum) {
 
 // The service's risk of the current track from its ensemble and screening (no advice, no
 // alternatives: the caller adds them).
-RollRisk to_risk(const risk::AssessedShip& ship, const std::string& loading_name,
+RollRisk to_risk(const risk::AssessedShip& ship, const AssessedLoading& loading,
                  const EvaluationInputs& inputs, const risk::MeasuredSea& sea,
                  const risk::RollRisk& now, const risk::ParametricScreening& screening,
                  double horizon_s) {
   RollRisk out;
   out.condition.heading_rad = now.condition.track.heading;
   out.condition.speed_m_s = now.condition.track.speed;  // as assessed (clamped to the database)
-  out.condition.loading_name = loading_name;
+  out.condition.loading_name = loading.name;
+  // The stamp of the loading the ship was built for (a newer sample may have been refused or
+  // be building): the service names it (0 is its own to fill: the inputs' in tests).
+  if (loading.stamp_ns) out.loading_stamp_ns = *loading.stamp_ns;
+  out.initial_loading_assessed = loading.stamp_ns && *loading.stamp_ns == 0;
   out.condition.gm_m = ship.loading().gm;  // the ship assessed (a new one may be building)
   out.condition.natural_roll_period_s = ship.natural_roll_period();
   out.condition.hs_m = inputs.spectrum.total_hs_m();
@@ -173,15 +177,16 @@ std::function<void(const RollRisk&)> RiskEngineEvaluator::current_risk_callback(
 
 std::optional<EvaluationResult> RiskEngineEvaluator::evaluate(const EvaluationInputs& inputs,
                                                               std::stop_token stop) {
-  if (ship_ != nullptr) return evaluate_ship(*ship_, loading_name_, inputs, stop);
+  if (ship_ != nullptr) return evaluate_ship(*ship_, {loading_name_, std::nullopt}, inputs, stop);
   // The model is held for the whole evaluation: a rebuild meanwhile does not pull it away.
   const std::shared_ptr<const ShipModel> model = source_->current();
   if (!model) throw EvaluatorNotReady("no ship model yet: " + source_->status().building);
-  return evaluate_ship(*model->ship, model->config.name, inputs, stop);
+  // The initial model's request carries no sample (stamp 0): the configuration's loading.
+  return evaluate_ship(*model->ship, {model->config.name, model->requested.stamp_ns}, inputs, stop);
 }
 
 std::optional<EvaluationResult> RiskEngineEvaluator::evaluate_ship(const risk::AssessedShip& ship,
-                                                                   const std::string& loading_name,
+                                                                   const AssessedLoading& loading,
                                                                    const EvaluationInputs& inputs,
                                                                    std::stop_token stop) const {
   const risk::MeasuredSea sea = measured_sea(inputs.spectrum);
@@ -249,7 +254,7 @@ std::optional<EvaluationResult> RiskEngineEvaluator::evaluate_ship(const risk::A
       members.push_back(*results[i]);
     }
     const risk::RollRisk now = risk::collect_ensemble(current, ensemble, std::move(members));
-    RollRisk early = to_risk(ship, loading_name, inputs, sea, now, screening, ensemble.horizon);
+    RollRisk early = to_risk(ship, loading, inputs, sea, now, screening, ensemble.horizon);
     early.advice = AdviceStatus::kPending;
     on_current(early);
   };
@@ -289,7 +294,7 @@ std::optional<EvaluationResult> RiskEngineEvaluator::evaluate_ship(const risk::A
   }
   EvaluationResult result;
   RollRisk& out = result.risk;
-  out = to_risk(ship, loading_name, inputs, sea, now, screening, ensemble.horizon);
+  out = to_risk(ship, loading, inputs, sea, now, screening, ensemble.horizon);
   // Advice only when the current track is not safe, by the ensemble or by the screening (the
   // roll alert policy warns on either): it recommends, it never steers. Only tracks clear of
   // the screening were assessed (live_alternatives()), so a recommended track clears the

@@ -78,6 +78,7 @@ RollAdvisor::RollAdvisor(RollAdvisorSettings settings, const Clock& clock, RiskE
     LoadingCondition loading = *settings_.initial_loading;
     const TimeNs now = clock_.now();
     loading.stamp_ns = now;
+    initial_loading_stamp_ns_ = now;
     store_.assume_loading(loading);
   }
   last_health_ = std::chrono::steady_clock::now();
@@ -376,7 +377,12 @@ void RollAdvisor::stamp_risk_locked(RollRisk& risk, std::chrono::steady_clock::t
   if (risk.stamp_ns == 0) risk.stamp_ns = clock_.now();
   risk.nav_stamp_ns = running_nav_stamp_;
   risk.spectrum_stamp_ns = running_spectrum_stamp_;
-  risk.loading_stamp_ns = running_loading_stamp_;
+  // The loading the evaluator assessed when it says so (a newer sample may have been refused),
+  // else the inputs'.
+  if (risk.initial_loading_assessed)
+    risk.loading_stamp_ns = initial_loading_stamp_ns_;
+  else if (risk.loading_stamp_ns == 0)
+    risk.loading_stamp_ns = running_loading_stamp_;
   if (risk.computation_time_s == 0.0) risk.computation_time_s = seconds(now - running_began_);
 }
 

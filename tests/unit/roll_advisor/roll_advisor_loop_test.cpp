@@ -7,6 +7,7 @@
 
 #include "roll_advisor_fakes.h"
 #include "sas/core/units.h"
+#include "sas/roll_advisor/conversions.h"
 #include "sas/roll_advisor/roll_advisor.h"
 
 namespace {
@@ -301,6 +302,30 @@ TEST(RollAdvisorLoop, AlertCommandsAreRateLimitedPerSourceAndInAll) {
   repeat_request("bridge-1");
   EXPECT_EQ(commands().accepted, 41U);
   EXPECT_EQ(f.alerts.commands.load(), 41);
+}
+
+// Issue 25 (8): while the evaluator's ship is still the configuration's loading (a newer
+// sample refused, or still building), the risk names that loading's stamp, not the sample's.
+TEST(RollAdvisorLoop, TheRiskNamesTheLoadingItsShipWasBuiltFor) {
+  ManualClock clock{kTestEpoch};
+  test::FakeEvaluator evaluator;
+  evaluator.initial_loading_assessed = true;
+  test::RecordingSink sink;
+  RollAdvisorSettings settings = test_settings();
+  LoadingCondition initial = *from_dds(loading_sample(kTestEpoch)).value;
+  initial.name = "LC1";
+  settings.initial_loading = initial;
+  RollAdvisor advisor{settings, clock, evaluator, sink, sink, nullptr};
+  advisor.start();
+  clock.advance_s(1.0);
+  ASSERT_TRUE(advisor.on_loading(loading_sample(clock.now())));  // a sample the ship lacks
+  ASSERT_TRUE(advisor.on_wave_spectrum(spectrum_sample(clock.now(), 4.0)));
+  ASSERT_TRUE(advisor.on_nav(nav_sample(clock.now(), 10.0, 12.0)));
+  ASSERT_TRUE(advisor.wait_for_completed(1, 5s));
+  advisor.stop();
+  const RollRisk risk = sink.copy(sink.risks).back();
+  EXPECT_EQ(risk.loading_stamp_ns, kTestEpoch);  // assumed at the start, not the sample's
+  EXPECT_EQ(risk.nav_stamp_ns, clock.now());
 }
 
 TEST(RollAdvisorLoop, RejectionsAreCountedAndNamedInHealth) {

@@ -66,6 +66,10 @@ struct RollRisk {
   TimeNs nav_stamp_ns = 0;          // the input stamps the evaluation used (set by the service)
   TimeNs spectrum_stamp_ns = 0;
   TimeNs loading_stamp_ns = 0;
+  // Set by the evaluator when its ship is the configuration's initial loading, not a sample's
+  // (so the service names that loading's stamp, not a newer sample it may have refused); not
+  // on DDS.
+  bool initial_loading_assessed = false;
 };
 
 enum class PolarProvenance { kNone, kDatabase, kLiveEnsemble, kDatabaseAndLive };

@@ -23,6 +23,7 @@
 #include <functional>
 #include <memory>
 #include <mutex>
+#include <optional>
 #include <string>
 
 #include "sas/risk/assessed_ship.h"
@@ -38,6 +39,13 @@ struct RiskEngineSettings {
   /// Time step, components, seeds, ... (horizon, members and thresholds come from the inputs).
   risk::EnsembleSettings ensemble;
   risk::AdviceSettings advice;
+};
+
+/// The loading a ship was built for: its name, and the stamp of the sample it came from (0:
+/// the configuration's initial loading; none: not known, the service names the inputs').
+struct AssessedLoading {
+  std::string name;
+  std::optional<TimeNs> stamp_ns;
 };
 
 class RiskEngineEvaluator final : public RiskEvaluator {
@@ -60,7 +68,7 @@ class RiskEngineEvaluator final : public RiskEvaluator {
 
  private:
   std::optional<EvaluationResult> evaluate_ship(const risk::AssessedShip& ship,
-                                                const std::string& loading_name,
+                                                const AssessedLoading& loading,
                                                 const EvaluationInputs& inputs,
                                                 std::stop_token stop) const;
   // Of the alternatives `around`, those given a live ensemble: cleared by the screening, the

@@ -139,6 +139,7 @@ class RollAdvisor {
   std::stop_source current_evaluation_;
   // The running evaluation's input stamps, and whether its current-condition risk went out.
   TimeNs running_nav_stamp_ = 0, running_spectrum_stamp_ = 0, running_loading_stamp_ = 0;
+  TimeNs initial_loading_stamp_ns_ = 0;  // the configuration's loading, assumed at start
   bool current_published_ = false;
   std::chrono::steady_clock::time_point running_began_{};
   bool last_was_cancelled_ = false;  // the latest evaluation ended cancelled by newer input
