@@ -174,9 +174,25 @@ std::shared_ptr<const ShipModel> ShipModelSource::State::build(const Request& re
   } else {
     io::CacheOptions options = settings.cache;
     options.notice = [this](const std::string& line) { log(line); };
-    options.progress = [this](std::size_t done, std::size_t total) {
-      std::lock_guard lock(mutex);
-      progress = total > 0 ? static_cast<double>(done) / static_cast<double>(total) : 0.0;
+    // The service's progress bar: a log line at every tenth of the build (a service's stderr
+    // is a log, not a terminal to redraw), besides the figure in health.
+    int logged_tenths = 0;
+    const std::string what = model->vessel.name + " " + model->config.name;
+    options.progress = [this, &logged_tenths, &what, started = SteadyClock::now()](
+                           std::size_t done, std::size_t total) {
+      const double fraction =
+          total > 0 ? static_cast<double>(done) / static_cast<double>(total) : 0.0;
+      int tenths = 0;
+      {
+        std::lock_guard lock(mutex);
+        progress = fraction;
+        tenths = static_cast<int>(fraction * 10.0);
+        if (tenths <= logged_tenths) return;
+        logged_tenths = tenths;
+      }
+      const double elapsed_s = std::chrono::duration<double>(SteadyClock::now() - started).count();
+      log("hydrodynamic database of " + what + ": " +
+          format("%.0f %% after %.0f s", 10.0 * tenths, elapsed_s));
     };
     io::CacheOutcome outcome;
     model->database =

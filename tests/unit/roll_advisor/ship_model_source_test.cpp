@@ -16,6 +16,9 @@
 #include <filesystem>
 #include <fstream>
 #include <limits>
+#include <mutex>
+#include <string>
+#include <vector>
 
 #include "roll_advisor_fakes.h"
 #include "sas/core/units.h"
@@ -131,13 +134,31 @@ TEST(ShipModelSource, BuildsInTheBackgroundStoresAndReusesTheDatabase) {
   TempDir cache;
   std::shared_ptr<const ShipModel> first;
   {
-    ShipModelSource source(tiny_settings(cache.path()));
+    // Issue 20: the build's progress in the log, a line at every tenth, rising to 100 %.
+    std::mutex log_mutex;
+    std::vector<std::string> lines;
+    ShipModelSettings settings = tiny_settings(cache.path());
+    settings.log = [&](const std::string& line) {
+      std::lock_guard lock(log_mutex);
+      lines.push_back(line);
+    };
+    ShipModelSource source(settings);
     const ShipModelSource::Status starting = source.status();
     EXPECT_FALSE(starting.ready);
     EXPECT_THAT(starting.building, HasSubstr("preparing the ship model of c11 LC1"));
     ASSERT_TRUE(source.wait_idle(60s));
     first = source.current();
     ASSERT_NE(first, nullptr) << source.status().failed;
+    {
+      std::lock_guard lock(log_mutex);
+      std::vector<std::string> progress;
+      for (const std::string& line : lines)
+        if (line.find("hydrodynamic database of c11 LC1: ") != std::string::npos)
+          progress.push_back(line);
+      ASSERT_FALSE(progress.empty());
+      EXPECT_LE(progress.size(), 10U);
+      EXPECT_THAT(progress.back(), HasSubstr("100 % after "));
+    }
     EXPECT_TRUE(first->database_built);
     EXPECT_TRUE(fs::exists(first->database_source));
     EXPECT_EQ(fs::path(first->database_source).parent_path(), cache.path());
