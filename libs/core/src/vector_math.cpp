@@ -6,39 +6,24 @@
 #if defined(__x86_64__) && defined(__GLIBC__) && defined(SAS_HAVE_LIBMVEC)
 #include <immintrin.h>
 
-// glibc's vector variants (the names of the x86-64 vector function ABI: b = SSE, 2 lanes;
-// d = AVX2, 4 lanes).
+#include "vector_math_avx2.h"
+
+// glibc's 2-lane SSE variants (the x86-64 vector function ABI's names, b = SSE); the 4-lane
+// AVX2 ones are called from vector_math_avx2.cpp.
 extern "C" {
 __m128d _ZGVbN2v_exp(__m128d);
-__m256d _ZGVdN4v_exp(__m256d);
 __m128d _ZGVbN2v_sin(__m128d);
-__m256d _ZGVdN4v_sin(__m256d);
 __m128d _ZGVbN2v_cos(__m128d);
-__m256d _ZGVdN4v_cos(__m256d);
 }
 
 namespace sas {
 namespace {
 
-enum class Function { kExp, kSin, kCos };
+using vector_math::Function;
 
 bool have_avx2() noexcept {
   static const bool have = __builtin_cpu_supports("avx2") && __builtin_cpu_supports("fma");
   return have;
-}
-
-// The lanes it did; the caller does the rest one by one. The vector variants are called by
-// name, so that each call is compiled for the instruction set of its lanes.
-__attribute__((target("avx2,fma"))) std::size_t apply_avx2(Function f, const double* x, double* out,
-                                                           std::size_t n) noexcept {
-  std::size_t i = 0;
-  for (; i + 4 <= n; i += 4) {
-    const __m256d v = _mm256_loadu_pd(x + i);
-    _mm256_storeu_pd(out + i, f == Function::kExp   ? _ZGVdN4v_exp(v)
-                              : f == Function::kSin ? _ZGVdN4v_sin(v)
-                                                    : _ZGVdN4v_cos(v));
-  }
-  return i;
 }
 
 std::size_t apply_sse(Function f, const double* x, double* out, std::size_t n) noexcept {
@@ -54,8 +39,8 @@ std::size_t apply_sse(Function f, const double* x, double* out, std::size_t n) n
 
 void apply(Function f, std::span<const double> x, std::span<double> out) noexcept {
   const std::size_t n = x.size();
-  std::size_t i =
-      have_avx2() ? apply_avx2(f, x.data(), out.data(), n) : apply_sse(f, x.data(), out.data(), n);
+  std::size_t i = have_avx2() ? vector_math::apply_avx2(f, x.data(), out.data(), n)
+                              : apply_sse(f, x.data(), out.data(), n);
   for (; i < n; ++i)
     out[i] = f == Function::kExp   ? std::exp(x[i])
              : f == Function::kSin ? std::sin(x[i])
