@@ -10,6 +10,8 @@
 #include <ctime>
 #include <system_error>
 #include <thread>
+#include <utility>
+#include <vector>
 
 #include "sas/core/check.h"
 #include "sas/core/units.h"
@@ -80,6 +82,34 @@ void write_atomically(const fs::path& path, const strip::HydroDatabase& db) {
     std::error_code ignored;
     fs::remove(temporary, ignored);
     throw;
+  }
+}
+
+// Removes the oldest written database files of `directory` beyond `max_files`, never `keep`
+// (the one just stored); a file that cannot be removed is told and left. (Written, not used:
+// a read leaves the file as it is, and a database dropped while still wanted is rebuilt.)
+void bound_cache(const fs::path& directory, const fs::path& keep, const CacheOptions& options) {
+  if (options.max_files == 0) return;
+  std::vector<std::pair<fs::file_time_type, fs::path>> files;
+  std::error_code error;
+  for (const fs::directory_entry& entry : fs::directory_iterator(directory, error)) {
+    if (entry.path().extension() != ".hydro" || !entry.is_regular_file(error)) continue;
+    const fs::file_time_type used = entry.last_write_time(error);
+    if (!error) files.emplace_back(used, entry.path());
+  }
+  if (files.size() <= options.max_files) return;
+  std::sort(files.begin(), files.end());  // oldest first
+  std::size_t excess = files.size() - options.max_files;
+  for (const auto& [used, path] : files) {
+    if (excess == 0) break;
+    if (path == keep) continue;
+    if (fs::remove(path, error)) {
+      tell(options, "cache holds more than " + std::to_string(options.max_files) +
+                        " databases: removed the oldest " + path.string());
+    } else {
+      tell(options, "cannot remove cache file " + path.string() + " (" + error.message() + ")");
+    }
+    --excess;
   }
 }
 
@@ -181,6 +211,7 @@ strip::HydroDatabase cached_hydro_database(const hull::Vessel& vessel,
   try {
     write_atomically(result.path, db);
     result.written = true;
+    bound_cache(directory, result.path, options);
   } catch (const std::exception& e) {
     tell(options, "cannot store cache file " + result.path.string() + " (" + e.what() +
                       "); continuing without it");

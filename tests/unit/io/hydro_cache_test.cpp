@@ -10,6 +10,7 @@
 #include <gtest/gtest.h>
 #include <unistd.h>
 
+#include <chrono>
 #include <filesystem>
 #include <fstream>
 
@@ -79,6 +80,55 @@ TEST(HydroCache, BuildsOnceReusesAndRebuildsACorruptFileWithANotice) {
   EXPECT_EQ(simulator.omega[58], 0.15 + 1.0 * 58 * 0.025);
   EXPECT_EQ(simulator.headings.size(), 7U);
   EXPECT_EQ(simulator.heels.size(), 4U);
+  std::error_code ignored;
+  fs::remove_all(dir, ignored);
+}
+
+// Issue 25 (6): the cache is bounded. With room for 3 files and 4 older databases in it, a new
+// build keeps itself and the 2 written last, removes the 2 oldest with a notice each, and
+// leaves other files alone.
+TEST(HydroCache, KeepsAtMostItsLimitDroppingTheLeastRecentlyUsed) {
+  const sas::hull::Vessel vessel =
+      sas::io::load_vessel(std::string(SAS_SOURCE_DIR) + "/config/vessels/c11");
+  const sas::hull::LoadingCondition& config = vessel.loading("LC1");
+  const sas::hull::ResolvedLoading loading = sas::hull::resolve_loading(vessel, config);
+  const fs::path dir =
+      fs::temp_directory_path() / ("hydro_cache_bound_" + std::to_string(::getpid()));
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  const auto now = fs::file_time_type::clock::now();
+  for (int i = 0; i < 4; ++i) {  // older databases, the oldest first
+    const fs::path old = dir / ("old-" + std::to_string(i) + ".hydro");
+    std::ofstream(old) << "a database";
+    fs::last_write_time(old, now - std::chrono::hours(10 - i));
+  }
+  std::ofstream(dir / "notes.txt") << "not a database";
+  fs::last_write_time(dir / "notes.txt", now - std::chrono::hours(100));
+  sas::io::CacheOptions options;
+  options.directory = dir;
+  sas::strip::HydroGrid grid;
+  grid.omega = {0.3, 0.5};
+  grid.speeds = {0.0};
+  grid.headings = {0.0, sas::kPi};
+  grid.heels = {0.0};
+  grid.frank.panels_per_arc = 12;
+  options.grid = grid;
+  options.threads = 2;
+  options.max_files = 3;
+  std::vector<std::string> notices;
+  options.notice = [&](const std::string& line) { notices.push_back(line); };
+  sas::io::CacheOutcome outcome;
+  sas::io::cached_hydro_database(vessel, loading, config, options, &outcome);
+  ASSERT_TRUE(outcome.written);
+  EXPECT_TRUE(fs::exists(outcome.path));
+  EXPECT_FALSE(fs::exists(dir / "old-0.hydro"));
+  EXPECT_FALSE(fs::exists(dir / "old-1.hydro"));
+  EXPECT_TRUE(fs::exists(dir / "old-2.hydro"));
+  EXPECT_TRUE(fs::exists(dir / "old-3.hydro"));
+  EXPECT_TRUE(fs::exists(dir / "notes.txt"));
+  ASSERT_EQ(notices.size(), 2U);
+  EXPECT_THAT(notices[0], HasSubstr("cache holds more than 3 databases: removed the oldest " +
+                                    (dir / "old-0.hydro").string()));
   std::error_code ignored;
   fs::remove_all(dir, ignored);
 }

@@ -34,9 +34,13 @@ struct CacheOptions {
   int threads = 0;  ///< worker threads for a build; 0: all cores
   /// Called from the build's threads with (done, total) while a database is built; empty: none.
   std::function<void(std::size_t, std::size_t)> progress;
-  /// One line about a cache file that is rebuilt or cannot be stored; empty: written to stderr
-  /// as "sas: <line>".
+  /// One line about a cache file that is rebuilt, cannot be stored or is dropped; empty:
+  /// written to stderr as "sas: <line>".
   std::function<void(const std::string&)> notice;
+  /// The cache keeps at most this many database files (`*.hydro`, a few MB each: every
+  /// distinct loading has its own): after a database is stored, the oldest written beyond
+  /// this are removed, with a notice. 0: no limit.
+  std::size_t max_files = 32;
 };
 
 /// What cached_hydro_database did.
