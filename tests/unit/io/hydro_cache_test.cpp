@@ -87,7 +87,7 @@ TEST(HydroCache, BuildsOnceReusesAndRebuildsACorruptFileWithANotice) {
 // Issue 25 (6): the cache is bounded. With room for 3 files and 4 older databases in it, a new
 // build keeps itself and the 2 written last, removes the 2 oldest with a notice each, and
 // leaves other files alone.
-TEST(HydroCache, KeepsAtMostItsLimitDroppingTheLeastRecentlyUsed) {
+TEST(HydroCache, KeepsAtMostItsLimitDroppingTheOldest) {
   const sas::hull::Vessel vessel =
       sas::io::load_vessel(std::string(SAS_SOURCE_DIR) + "/config/vessels/c11");
   const sas::hull::LoadingCondition& config = vessel.loading("LC1");
