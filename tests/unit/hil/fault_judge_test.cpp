@@ -20,6 +20,10 @@ using roll_advisor::HealthReport;
 using roll_advisor::InputHealth;
 using roll_advisor::InputState;
 
+// The latency tracker's times: a millisecond, and a start (2026-12-13T12:00Z) [ns].
+constexpr roll_advisor::TimeNs ms = 1'000'000;
+constexpr roll_advisor::TimeNs t0 = 1'797'163'200'000'000'000LL;
+
 HealthReport health(unsigned long long nav_rejected, const std::string& last_rejection,
                     InputState nav_state = InputState::kOk,
                     InputState spectrum_state = InputState::kOk) {
@@ -116,8 +120,6 @@ TEST(LatencySummary, NearestRankPercentiles) {
 }
 
 TEST(LatencyTracker, RisksFromTheirTriggerAndAlertsFromTheRiskThatRaisedThem) {
-  constexpr roll_advisor::TimeNs ms = 1'000'000;
-  constexpr roll_advisor::TimeNs t0 = 1'797'163'200'000'000'000LL;
   LatencyTracker tracker;
   roll_advisor::RollRisk risk;
   // Spectrum at t0 triggers risk 1 (stamped t0 + 40 ms, arrives t0 + 42 ms).
@@ -173,8 +175,6 @@ TEST(LatencyTracker, RisksFromTheirTriggerAndAlertsFromTheRiskThatRaisedThem) {
 // alternatives latency from the same trigger and is not a new trigger. A risk complete at once
 // gives both.
 TEST(LatencyTracker, TheCurrentRiskAndTheAlternativesHaveTheirOwnLatencies) {
-  constexpr roll_advisor::TimeNs ms = 1'000'000;
-  constexpr roll_advisor::TimeNs t0 = 1'797'163'200'000'000'000LL;
   LatencyTracker tracker;
   roll_advisor::RollRisk risk;
   risk.spectrum_stamp_ns = t0;
@@ -205,8 +205,6 @@ TEST(LatencyTracker, TheCurrentRiskAndTheAlternativesHaveTheirOwnLatencies) {
 // risk of that evaluation arrives during the drive and counts as alternatives latency only,
 // not as a current risk published 7 s late.
 TEST(LatencyTracker, TheWarmUpEvaluationsCompleteRiskIsNotACurrentRisk) {
-  constexpr roll_advisor::TimeNs ms = 1'000'000;
-  constexpr roll_advisor::TimeNs t0 = 1'797'163'200'000'000'000LL;
   LatencyTracker tracker;
   roll_advisor::RollRisk risk;
   risk.spectrum_stamp_ns = t0;

@@ -23,12 +23,8 @@ namespace {
 namespace fs = std::filesystem;
 using ::testing::HasSubstr;
 
-TEST(HydroCache, BuildsOnceReusesAndRebuildsACorruptFileWithANotice) {
-  const sas::hull::Vessel vessel =
-      sas::io::load_vessel(std::string(SAS_SOURCE_DIR) + "/config/vessels/c11");
-  const sas::hull::LoadingCondition& config = vessel.loading("LC1");
-  const sas::hull::ResolvedLoading loading = sas::hull::resolve_loading(vessel, config);
-  const fs::path dir = fs::temp_directory_path() / ("hydro_cache_" + std::to_string(::getpid()));
+// A cache in `dir` with a tiny grid: a build takes about a second.
+sas::io::CacheOptions tiny_cache(const fs::path& dir) {
   sas::io::CacheOptions options;
   options.directory = dir;
   sas::strip::HydroGrid grid;
@@ -39,6 +35,16 @@ TEST(HydroCache, BuildsOnceReusesAndRebuildsACorruptFileWithANotice) {
   grid.frank.panels_per_arc = 12;
   options.grid = grid;
   options.threads = 2;
+  return options;
+}
+
+TEST(HydroCache, BuildsOnceReusesAndRebuildsACorruptFileWithANotice) {
+  const sas::hull::Vessel vessel =
+      sas::io::load_vessel(std::string(SAS_SOURCE_DIR) + "/config/vessels/c11");
+  const sas::hull::LoadingCondition& config = vessel.loading("LC1");
+  const sas::hull::ResolvedLoading loading = sas::hull::resolve_loading(vessel, config);
+  const fs::path dir = fs::temp_directory_path() / ("hydro_cache_" + std::to_string(::getpid()));
+  sas::io::CacheOptions options = tiny_cache(dir);
   std::size_t progress_calls = 0;
   std::vector<std::string> notices;
   options.progress = [&](std::size_t done, std::size_t total) {
@@ -104,16 +110,7 @@ TEST(HydroCache, KeepsAtMostItsLimitDroppingTheOldest) {
   }
   std::ofstream(dir / "notes.txt") << "not a database";
   fs::last_write_time(dir / "notes.txt", now - std::chrono::hours(100));
-  sas::io::CacheOptions options;
-  options.directory = dir;
-  sas::strip::HydroGrid grid;
-  grid.omega = {0.3, 0.5};
-  grid.speeds = {0.0};
-  grid.headings = {0.0, sas::kPi};
-  grid.heels = {0.0};
-  grid.frank.panels_per_arc = 12;
-  options.grid = grid;
-  options.threads = 2;
+  sas::io::CacheOptions options = tiny_cache(dir);
   options.max_files = 3;
   std::vector<std::string> notices;
   options.notice = [&](const std::string& line) { notices.push_back(line); };

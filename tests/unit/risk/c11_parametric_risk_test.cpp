@@ -12,7 +12,7 @@
 
 #include <cstdio>
 
-#include "c11_motion_fixture.h"
+#include "c11_assessed_ship.h"
 #include "sas/risk/course_advice.h"
 #include "sas/risk/parametric_screening.h"
 #include "sas/risk/roll_ensemble.h"
@@ -28,8 +28,7 @@ struct Case {
 
 const Case& head_sea_case() {
   static const Case instance = [] {
-    const testing::C11Motion& c = testing::C11Motion::lc1();
-    static const AssessedShip ship(c.vessel, c.loading, c.config(), c.db);
+    const AssessedShip& ship = testing::c11_lc1_assessed_ship();
     MeasuredSea sea;
     sea.hs = 8.0;
     sea.tp = 13.0;

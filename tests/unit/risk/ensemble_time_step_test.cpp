@@ -11,15 +11,14 @@
 #include <cmath>
 #include <cstdio>
 
-#include "c11_motion_fixture.h"
+#include "c11_assessed_ship.h"
 #include "sas/risk/roll_ensemble.h"
 
 namespace sas::risk {
 namespace {
 
 TEST(EnsembleTimeStep, OneSecondGivesTheConvergedEnsemble) {
-  const testing::C11Motion& c = testing::C11Motion::lc1();
-  const AssessedShip ship(c.vessel, c.loading, c.config(), c.db);
+  const AssessedShip& ship = testing::c11_lc1_assessed_ship();
   MeasuredSea sea;
   sea.hs = 8.0;
   sea.tp = 13.0;

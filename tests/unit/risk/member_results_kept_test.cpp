@@ -9,20 +9,17 @@
 // bow at 8 kn (cos-2s spreading, 20 deg: the transverse wave numbers are not zero).
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <array>
+#include <cmath>
 #include <cstdio>
+#include <vector>
 
-#include "c11_motion_fixture.h"
+#include "c11_assessed_ship.h"
 #include "sas/risk/roll_ensemble.h"
 
 namespace sas::risk {
 namespace {
-
-const AssessedShip& c11_ship() {
-  const testing::C11Motion& c = testing::C11Motion::lc1();
-  static const AssessedShip ship(c.vessel, c.loading, c.config(), c.db);
-  return ship;
-}
 
 EnsembleSettings ten_members() {
   EnsembleSettings s;
@@ -33,18 +30,20 @@ EnsembleSettings ten_members() {
 }
 
 std::vector<double> max_roll_deg(const AssessedCondition& condition) {
-  const RollRisk risk = run_ensemble(c11_ship(), condition, ten_members());
+  const RollRisk risk = run_ensemble(testing::c11_lc1_assessed_ship(), condition, ten_members());
   std::vector<double> out;
   for (const MemberResult& m : risk.members) out.push_back(rad_to_deg(m.max_roll));
   return out;
 }
 
-void expect_kept(const std::vector<double>& now, const std::array<double, 10>& before) {
-  ASSERT_EQ(now.size(), before.size());
-  for (std::size_t i = 0; i < now.size(); ++i) {
+// The largest change of a member's maximum roll [deg], each member printed.
+double largest_change_deg(const std::vector<double>& now, const std::array<double, 10>& before) {
+  double largest = 0.0;
+  for (std::size_t i = 0; i < std::min(now.size(), before.size()); ++i) {
     std::printf("member %zu: %.6f deg (before %.6f)\n", i, now[i], before[i]);
-    EXPECT_NEAR(now[i], before[i], 0.1) << "member " << i;
+    largest = std::max(largest, std::abs(now[i] - before[i]));
   }
+  return largest;
 }
 
 TEST(MemberResultsKept, NarrowBandHeadSea) {
@@ -52,9 +51,11 @@ TEST(MemberResultsKept, NarrowBandHeadSea) {
   sea.hs = 8.0;
   sea.tp = 13.0;
   sea.gamma = 7.0;
-  expect_kept(max_roll_deg({sea, {0.0, kn_to_m_s(5.6)}}),
-              {13.052753, 8.479866, 3.046720, 14.624102, 6.212633, 2.473545, 13.335115, 5.941016,
-               13.447610, 11.067274});
+  const std::vector<double> now = max_roll_deg({sea, {0.0, kn_to_m_s(5.6)}});
+  ASSERT_EQ(now.size(), 10U);
+  EXPECT_LE(largest_change_deg(now, {13.052753, 8.479866, 3.046720, 14.624102, 6.212633, 2.473545,
+                                     13.335115, 5.941016, 13.447610, 11.067274}),
+            0.1);
 }
 
 TEST(MemberResultsKept, ShortCrestedSeaOffTheBow) {
@@ -63,9 +64,11 @@ TEST(MemberResultsKept, ShortCrestedSeaOffTheBow) {
   sea.tp = 12.0;
   sea.direction_from = deg_to_rad(30.0);
   sea.spreading_sigma = deg_to_rad(20.0);
-  expect_kept(max_roll_deg({sea, {0.0, kn_to_m_s(8.0)}}),
-              {7.249209, 16.452531, 18.130673, 8.729603, 5.006854, 19.140776, 20.325688, 8.940796,
-               8.005698, 7.727632});
+  const std::vector<double> now = max_roll_deg({sea, {0.0, kn_to_m_s(8.0)}});
+  ASSERT_EQ(now.size(), 10U);
+  EXPECT_LE(largest_change_deg(now, {7.249209, 16.452531, 18.130673, 8.729603, 5.006854, 19.140776,
+                                     20.325688, 8.940796, 8.005698, 7.727632}),
+            0.1);
 }
 
 }  // namespace

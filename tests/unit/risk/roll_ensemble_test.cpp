@@ -11,18 +11,14 @@
 #include <mutex>
 #include <thread>
 
-#include "c11_motion_fixture.h"
+#include "c11_assessed_ship.h"
 #include "sas/core/check.h"
 #include "sas/risk/roll_ensemble.h"
 
 namespace sas::risk {
 namespace {
 
-const AssessedShip& c11_ship() {
-  const testing::C11Motion& c = testing::C11Motion::lc1();
-  static const AssessedShip ship(c.vessel, c.loading, c.config(), c.db);
-  return ship;
-}
+const AssessedShip& c11_ship() { return testing::c11_lc1_assessed_ship(); }
 
 AssessedCondition oblique_sea() {
   MeasuredSea sea;

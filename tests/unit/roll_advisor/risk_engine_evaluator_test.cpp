@@ -12,7 +12,7 @@
 #include <cmath>
 #include <cstdio>
 
-#include "c11_motion_fixture.h"
+#include "c11_assessed_ship.h"
 #include "roll_advisor_fakes.h"
 #include "sas/core/units.h"
 #include "sas/roll_advisor/conversions.h"
@@ -40,11 +40,7 @@ EvaluationInputs head_sea_inputs() {
   return inputs;
 }
 
-const sas::risk::AssessedShip& c11_lc1() {
-  static const sas::testing::C11Motion& c = sas::testing::C11Motion::lc1();
-  static const sas::risk::AssessedShip ship(c.vessel, c.loading, c.config(), c.db);
-  return ship;
-}
+const sas::risk::AssessedShip& c11_lc1() { return sas::testing::c11_lc1_assessed_ship(); }
 
 RiskEngineSettings head_sea_settings() {
   RiskEngineSettings settings;
