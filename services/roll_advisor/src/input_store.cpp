@@ -32,20 +32,29 @@ double InputStore::limit_s(Input input) const {
   return 0.0;
 }
 
+std::string stamp_freshness(const char* topic, TimeNs stamp, TimeNs now, double limit_s,
+                            double max_future_s) {
+  const double age_s = ns_to_seconds(now - stamp);
+  if (age_s > limit_s) {
+    return sas::detail::concat(topic, ": stale: stamp_utc_ns ", stamp, " is ", age_s,
+                               " s old, limit ", limit_s, " s");
+  }
+  if (-age_s > max_future_s) {
+    return sas::detail::concat(topic, ": stamp_utc_ns ", stamp, " is ", -age_s,
+                               " s in the future, limit ", max_future_s, " s");
+  }
+  return {};
+}
+
 // Freshness of a converted sample; counts and remembers a rejection.
 std::string InputStore::check_stamp(Input input, TimeNs stamp, TimeNs now) {
   Counters& counters = counters_[static_cast<int>(input)];
   std::string reason;
-  const double age_s = ns_to_seconds(now - stamp);
   if (counters.last_stamp_ns != 0 && stamp <= counters.last_stamp_ns) {
     reason = sas::detail::concat(topic_of(input), ": out of order: stamp_utc_ns ", stamp,
                                  " is not newer than the latest accepted ", counters.last_stamp_ns);
-  } else if (age_s > limit_s(input)) {
-    reason = sas::detail::concat(topic_of(input), ": stale: stamp_utc_ns ", stamp, " is ", age_s,
-                                 " s old, limit ", limit_s(input), " s");
-  } else if (-age_s > limits_.max_future_s) {
-    reason = sas::detail::concat(topic_of(input), ": stamp_utc_ns ", stamp, " is ", -age_s,
-                                 " s in the future, limit ", limits_.max_future_s, " s");
+  } else {
+    reason = stamp_freshness(topic_of(input), stamp, now, limit_s(input), limits_.max_future_s);
   }
   if (!reason.empty()) {
     reject(input, reason, now);

@@ -174,16 +174,11 @@ void RollAdvisor::on_alert_command(const sas::dds::AlertCommandV1& sample) {
       // A command is as perishable as a navigation sample (issue 25: an acknowledgement
       // stamped 1 ns after the epoch was taken): older than the nav limit, or further ahead
       // than the future-stamp limit, it is not an operator's action of now.
-      const double age_s = ns_to_seconds(now - converted.value->stamp_ns);
-      if (age_s > settings_.staleness.nav_s) {
-        converted.rejection = sas::detail::concat(
-            dds_common::kAlertCommandTopic, ": stale: stamp_utc_ns ", converted.value->stamp_ns,
-            " is ", age_s, " s old, limit ", settings_.staleness.nav_s, " s");
-        converted.value.reset();
-      } else if (-age_s > settings_.staleness.max_future_s) {
-        converted.rejection = sas::detail::concat(
-            dds_common::kAlertCommandTopic, ": stamp_utc_ns ", converted.value->stamp_ns, " is ",
-            -age_s, " s in the future, limit ", settings_.staleness.max_future_s, " s");
+      if (std::string stale =
+              stamp_freshness(dds_common::kAlertCommandTopic, converted.value->stamp_ns, now,
+                              settings_.staleness.nav_s, settings_.staleness.max_future_s);
+          !stale.empty()) {
+        converted.rejection = std::move(stale);
         converted.value.reset();
       } else if (std::string refusal = command_rate_refusal_locked(converted.value->source, now);
                  !refusal.empty()) {

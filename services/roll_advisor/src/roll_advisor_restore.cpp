@@ -16,8 +16,7 @@ int RollAdvisor::restore(const DurableState& state) {
     // Fresh by the same rules as on arrival; a stale one is simply not restored (it must not
     // count as a rejected sample and raise an invalid-input alert).
     const auto fresh = [&](TimeNs stamp, double limit_s) {
-      const double age_s = ns_to_seconds(now - stamp);
-      return age_s <= limit_s && -age_s <= limits.max_future_s;
+      return stamp_freshness("", stamp, now, limit_s, limits.max_future_s).empty();
     };
     InputStore store(limits);
     // Checked as a live sample is (issue 25: a file that parses may hold heading 100 rad, a NaN

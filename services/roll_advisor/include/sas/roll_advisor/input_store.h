@@ -26,6 +26,12 @@ struct StalenessLimits {
   double max_future_s = 2.0;  // tolerated clock skew of the sources
 };
 
+/// Why a sample stamped `stamp` on `topic` is not of now: "" when it is at most `limit_s` old
+/// and at most `max_future_s` ahead of `now`, else the reason naming the stamp and the limit.
+/// The input store's freshness rule, also for the alert commands.
+std::string stamp_freshness(const char* topic, TimeNs stamp, TimeNs now, double limit_s,
+                            double max_future_s);
+
 class InputStore {
  public:
   explicit InputStore(StalenessLimits limits) : limits_(limits) {}
