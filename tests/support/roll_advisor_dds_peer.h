@@ -69,6 +69,7 @@ class Peer {
     command_ = writer<sas::dds::AlertCommandV1PubSubType>(dc::kAlertCommandTopic,
                                                           dc::TopicClass::kCommand);
     risk_ = reader<sas::dds::RollRiskV1PubSubType>(dc::kRollRiskTopic, dc::TopicClass::kState);
+    risk_v2_ = reader<sas::dds::RollRiskV2PubSubType>(dc::kRollRiskV2Topic, dc::TopicClass::kState);
     polar_ = reader<sas::dds::PolarLookupV1PubSubType>(dc::kPolarTopic, dc::TopicClass::kState);
     alert_ = reader<sas::dds::AlertV1PubSubType>(dc::kAlertTopic, dc::TopicClass::kState);
     health_ = reader<sas::dds::ServiceHealthV1PubSubType>(dc::kHealthTopic, dc::TopicClass::kState);
@@ -81,7 +82,7 @@ class Peer {
       writer->get_publication_matched_status(status);
       if (status.current_count < 1) return false;
     }
-    for (fdds::DataReader* reader : {risk_, polar_, alert_, health_}) {
+    for (fdds::DataReader* reader : {risk_, risk_v2_, polar_, alert_, health_}) {
       fdds::SubscriptionMatchedStatus status;
       reader->get_subscription_matched_status(status);
       if (status.current_count < 1) return false;
@@ -115,12 +116,14 @@ class Peer {
   void poll() {
     if (streaming_ && std::chrono::steady_clock::now() - last_stream_ > 50ms) send_stream();
     take(risk_, risks);
+    take(risk_v2_, risks_v2);
     take(polar_, polars);
     take(alert_, alerts);
     take(health_, healths);
   }
 
   std::vector<sas::dds::RollRiskV1> risks;
+  std::vector<sas::dds::RollRiskV2> risks_v2;
   std::vector<sas::dds::PolarLookupV1> polars;
   std::vector<sas::dds::AlertV1> alerts;
   std::vector<sas::dds::ServiceHealthV1> healths;
@@ -172,6 +175,7 @@ class Peer {
   fdds::DataWriter* loading_ = nullptr;
   fdds::DataWriter* command_ = nullptr;
   fdds::DataReader* risk_ = nullptr;
+  fdds::DataReader* risk_v2_ = nullptr;
   fdds::DataReader* polar_ = nullptr;
   fdds::DataReader* alert_ = nullptr;
   fdds::DataReader* health_ = nullptr;

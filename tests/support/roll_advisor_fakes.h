@@ -54,11 +54,15 @@ class FakeEvaluator final : public RiskEvaluator {
         Recommendation{inputs.nav.heading_rad + 0.5, inputs.nav.speed_m_s(), 0.05};
     risk.ensemble_size = inputs.parameters.ensemble_size;
     risk.initial_loading_assessed = initial_loading_assessed.load();
+    risk.from_measured_roll = inputs.measured_roll.has_value();  // as the ensemble starts
     if (progressive.load()) {
       // The current condition first (no advice, no alternatives), then the complete risk.
       RollRisk current = risk;
       current.recommendation.reset();
+      current.advice = AdviceStatus::kPending;
+      current.stage = RiskStage::kCurrentCondition;
       current.alternatives_evaluated = 0;
+      current.alternatives_planned = static_cast<unsigned>(partial_stages.load()) + 1;
       while (hold_current.load()) {  // the current condition's phase, held while set
         if (stop.stop_requested()) return std::nullopt;
         std::this_thread::sleep_for(std::chrono::milliseconds(1));
@@ -69,12 +73,27 @@ class FakeEvaluator final : public RiskEvaluator {
         hand_on = on_current;
       }
       if (hand_on) hand_on(current);
+      // Then the alternatives one at a time (all but the last: the complete risk brings it).
+      std::function<void(const RollRisk&)> hand_on_partial;
+      {
+        std::lock_guard lock(callback_mutex);
+        hand_on_partial = on_partial;
+      }
+      for (int k = 1; k <= partial_stages.load() && hand_on_partial; ++k) {
+        RollRisk partial = current;
+        partial.stage = RiskStage::kAlternativesPartial;
+        partial.alternatives_evaluated = static_cast<unsigned>(k);
+        partial.alternatives.assign(static_cast<std::size_t>(k),
+                                    AlternativeRisk{0.0, 1.0, 0.01, 0.02, {}});
+        hand_on_partial(partial);
+      }
       // The alternatives' phase: held while hold_alternatives, until stopped.
       while (hold_alternatives.load()) {
         if (stop.stop_requested()) return std::nullopt;
         std::this_thread::sleep_for(std::chrono::milliseconds(1));
       }
-      risk.alternatives_evaluated = 1;
+      risk.alternatives_planned = current.alternatives_planned;
+      risk.alternatives_evaluated = current.alternatives_planned;
     }
     if (with_polar) {
       PolarLookup polar;
@@ -91,16 +110,22 @@ class FakeEvaluator final : public RiskEvaluator {
     std::lock_guard lock(callback_mutex);
     on_current = std::move(current);
   }
+  void set_partial_risk_callback(std::function<void(const RollRisk&)> partial) override {
+    std::lock_guard lock(callback_mutex);
+    on_partial = std::move(partial);
+  }
   std::atomic<int> delay_ms{0};
   std::atomic<bool> fail{false};
   std::atomic<bool> with_polar{false};
   std::atomic<bool> progressive{false};        // hand the current risk on before the complete one
   std::atomic<bool> hold_alternatives{false};  // progressive: no complete risk while set
   std::atomic<bool> hold_current{false};       // progressive: no current risk while set
+  std::atomic<int> partial_stages{0};          // progressive: alternatives handed on one by one
   std::atomic<bool> initial_loading_assessed{false};  // as a ship still on the config's loading
   std::atomic<int> calls{0};
   std::mutex callback_mutex;
   std::function<void(const RollRisk&)> on_current;
+  std::function<void(const RollRisk&)> on_partial;
 };
 
 /// Records every output; wait_for_* block until a condition holds or a timeout.

@@ -4,6 +4,7 @@
 #include <cstdint>
 #include <limits>
 
+#include "dds_units.h"
 #include "sas/core/check.h"
 #include "sas/core/constants.h"
 #include "sas/core/units.h"
@@ -12,6 +13,7 @@
 namespace sas::roll_advisor {
 
 namespace sd = sas::dds;
+using namespace dds_units;  // NOLINT(google-build-using-namespace): the edge's units
 
 namespace {
 
@@ -78,24 +80,6 @@ Converted<T> result(const Checker& checker, T&& value) {
   return converted;
 }
 
-// Degrees from a message (0..360, 360 = 0) to radians in [0, 2 pi).
-double angle_in(double angle_deg) { return sas::wrap_to_two_pi(sas::deg_to_rad(angle_deg)); }
-double angle_out(double angle_rad) {
-  return std::isnan(angle_rad) ? kNaN : sas::rad_to_deg(sas::wrap_to_two_pi(angle_rad));
-}
-double speed_in(double speed_kn) { return std::isnan(speed_kn) ? kNaN : sas::kn_to_m_s(speed_kn); }
-double speed_out(double speed_m_s) {
-  return std::isnan(speed_m_s) ? kNaN : sas::m_s_to_kn(speed_m_s);
-}
-double deg_out(double angle_rad) { return sas::rad_to_deg(angle_rad); }
-TimeNs stamp_in(unsigned long long stamp) { return static_cast<TimeNs>(stamp); }
-unsigned long long stamp_out(TimeNs stamp) {
-  return stamp < 0 ? 0ULL : static_cast<unsigned long long>(stamp);
-}
-template <typename To, typename From>
-To enum_cast(From value) {
-  return static_cast<To>(static_cast<std::uint32_t>(value));
-}
 std::string field(const char* name, std::size_t index, const char* member) {
   return sas::detail::concat(name, "[", index, "].", member);
 }

@@ -25,6 +25,7 @@
 #include "roll_riskPubSubTypes.h"
 #include "sas/dds_common/topic_qos.h"
 #include "sas/dds_common/topics.h"
+#include "sas/roll_advisor/roll_risk_v2_conversions.h"
 #include "service_healthPubSubTypes.h"
 #include "wave_spectrumPubSubTypes.h"
 
@@ -79,6 +80,7 @@ struct DdsNode::Impl {
   fdds::Topic* loading_topic = nullptr;
   fdds::Topic* command_topic = nullptr;
   fdds::DataWriter* risk_writer = nullptr;
+  fdds::DataWriter* risk_v2_writer = nullptr;
   fdds::DataWriter* polar_writer = nullptr;
   fdds::DataWriter* detection_writer = nullptr;
   fdds::DataWriter* alert_writer = nullptr;
@@ -162,6 +164,11 @@ DdsNode::DdsNode(const DdsNodeOptions& options) : impl_(std::make_unique<Impl>()
                   make_topic(participant, dds_common::kRollRiskTopic,
                              fdds::TypeSupport(new sas::dds::RollRiskV1PubSubType())),
                   TopicClass::kState);
+  impl_->risk_v2_writer =
+      make_writer(publisher,
+                  make_topic(participant, dds_common::kRollRiskV2Topic,
+                             fdds::TypeSupport(new sas::dds::RollRiskV2PubSubType())),
+                  TopicClass::kState);
   impl_->polar_writer =
       make_writer(publisher,
                   make_topic(participant, dds_common::kPolarTopic,
@@ -238,8 +245,14 @@ void DdsNode::detach() {
 }
 
 void DdsNode::publish_risk(const RollRisk& risk) {
-  sas::dds::RollRiskV1 sample = to_dds(risk);
-  impl_->risk_writer->write(&sample);
+  // V1 keeps its two stages (the current condition, then the complete risk); the partial
+  // stages between them are V2's alone.
+  if (risk.stage != RiskStage::kAlternativesPartial) {
+    sas::dds::RollRiskV1 sample = to_dds(risk);
+    impl_->risk_writer->write(&sample);
+  }
+  sas::dds::RollRiskV2 v2 = to_dds_v2(risk);
+  impl_->risk_v2_writer->write(&v2);
 }
 
 void DdsNode::publish_polar(const PolarLookup& polar) {

@@ -135,6 +135,43 @@ void RiskAlertLogic::on_risk(const RollRisk& risk, TimeNs now, AlertSink& sink) 
   publish_changes(now, sink, false);
 }
 
+std::pair<RiskAlertLevel, RiskAlertRule> RiskAlertLogic::roll_alert() const {
+  RiskAlertLevel level = RiskAlertLevel::kNone;
+  switch (policy_.level()) {
+    case risk::RollAlertLevel::kNone:
+      break;
+    case risk::RollAlertLevel::kCaution:
+      level = RiskAlertLevel::kCaution;
+      break;
+    case risk::RollAlertLevel::kWarning:
+      level = RiskAlertLevel::kWarning;
+      break;
+    case risk::RollAlertLevel::kAlarm:
+      level = RiskAlertLevel::kAlarm;
+      break;
+  }
+  RiskAlertRule rule = RiskAlertRule::kNone;
+  switch (policy_.reason()) {
+    case risk::RollAlertReason::kNone:
+      break;
+    case risk::RollAlertReason::kScreeningOnly:
+      rule = RiskAlertRule::kScreeningOnly;
+      break;
+    case risk::RollAlertReason::kRollOverWarning:
+      rule = RiskAlertRule::kPredictedOverWarning;
+      break;
+    case risk::RollAlertReason::kRollOverAlarm:
+      rule = RiskAlertRule::kPredictedOverAlarm;
+      break;
+    case risk::RollAlertReason::kAlarmExceedance:
+      rule = RiskAlertRule::kExceedanceOverAlarm;
+      break;
+  }
+  // A level lowered to none keeps no rule (the policy's reason is for a rectified text).
+  if (level == RiskAlertLevel::kNone) rule = RiskAlertRule::kNone;
+  return {level, rule};
+}
+
 void RiskAlertLogic::on_advice(const RollRisk& risk, TimeNs now, AlertSink& sink) {
   now = monotonic(now);
   if (policy_.level() == risk::RollAlertLevel::kNone) return;  // no alert to carry the advice

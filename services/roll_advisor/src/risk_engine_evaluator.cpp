@@ -72,6 +72,18 @@ RollRisk to_risk(const risk::AssessedShip& ship, const AssessedLoading& loading,
   return out;
 }
 
+AlternativeRisk alternative_risk(const risk::RollRisk& r) {
+  AlternativeRisk out;
+  out.heading_rad = r.condition.track.heading;
+  out.speed_m_s = r.condition.track.speed;
+  out.expected_max_roll_rad = r.statistics.expected_max_roll;
+  out.p95_max_roll_rad = r.statistics.max_roll_p95;
+  for (const risk::ThresholdRisk& threshold : r.statistics.thresholds) {
+    out.exceedance_probability.push_back(threshold.exceedance.fraction);
+  }
+  return out;
+}
+
 std::string speed_caution(double reported, double assessed, const risk::AssessedShip& ship) {
   char text[160];
   std::snprintf(text, sizeof text,
@@ -176,6 +188,16 @@ std::function<void(const RollRisk&)> RiskEngineEvaluator::current_risk_callback(
   return current_;
 }
 
+void RiskEngineEvaluator::set_partial_risk_callback(std::function<void(const RollRisk&)> partial) {
+  std::lock_guard lock(current_mutex_);
+  partial_ = std::move(partial);
+}
+
+std::function<void(const RollRisk&)> RiskEngineEvaluator::partial_risk_callback() const {
+  std::lock_guard lock(current_mutex_);
+  return partial_;
+}
+
 std::optional<EvaluationResult> RiskEngineEvaluator::evaluate(const EvaluationInputs& inputs,
                                                               std::stop_token stop) {
   if (ship_ != nullptr) return evaluate_ship(*ship_, {loading_name_, std::nullopt}, inputs, stop);
@@ -251,28 +273,59 @@ std::optional<EvaluationResult> RiskEngineEvaluator::evaluate_ship(const risk::A
   // The current track's members are the first jobs, so the workers finish them first; the one
   // that finishes the last of them hands the current risk on before the alternatives are done.
   const std::function<void(const RollRisk&)> on_current = current_risk_callback();
-  std::size_t current_jobs = 0;
-  while (current_jobs < jobs.size() && jobs[current_jobs].condition == 0) ++current_jobs;
-  std::atomic<std::size_t> current_done{0};
-  const auto hand_on_current = [&] {
+  const std::function<void(const RollRisk&)> on_partial = partial_risk_callback();
+  // Members still running per condition: the worker that takes one to zero hands it on.
+  std::vector<std::atomic<std::size_t>> running(conditions.size());
+  for (const Job& job : jobs) ++running[job.condition];
+  const auto finished = [&](std::size_t c) { return running[c].load() == 0; };
+  const auto members_of = [&](std::size_t c) {
     std::vector<risk::MemberResult> members;
-    for (std::size_t i = 0; i < current_jobs; ++i) {
-      if (!results[i]) return;  // stopped: nothing to hand on
-      members.push_back(*results[i]);
+    for (std::size_t i = 0; i < jobs.size(); ++i) {
+      if (jobs[i].condition == c && results[i]) members.push_back(*results[i]);
     }
-    const risk::RollRisk now = risk::collect_ensemble(current, ensemble, std::move(members));
+    return members;
+  };
+  const auto early_risk = [&] {
+    const risk::RollRisk now = risk::collect_ensemble(current, ensemble, members_of(0));
     RollRisk early = to_risk(ship, loading, inputs, sea, now, screening, ensemble.horizon);
     early.advice = AdviceStatus::kPending;
+    early.alternatives_planned = static_cast<unsigned>(alternatives.size());
+    return early;
+  };
+  const auto hand_on_current = [&] {
+    RollRisk early = early_risk();
+    early.stage = RiskStage::kCurrentCondition;
     on_current(early);
+  };
+  // Partial stages: one at a time, each with more alternatives than the one before.
+  std::mutex partial_mutex;
+  std::size_t partial_published = 0;
+  const auto hand_on_partial = [&] {
+    const std::lock_guard lock(partial_mutex);
+    if (!finished(0)) return;  // the current track's risk comes first
+    RollRisk partial = early_risk();
+    partial.stage = RiskStage::kAlternativesPartial;
+    for (std::size_t c = 1; c < conditions.size(); ++c) {
+      if (!finished(c)) continue;
+      partial.alternatives.push_back(
+          alternative_risk(risk::collect_ensemble(conditions[c], ensemble, members_of(c))));
+    }
+    const std::size_t done = partial.alternatives.size();
+    if (done <= partial_published || done == alternatives.size()) return;
+    partial_published = done;
+    partial.alternatives_evaluated = static_cast<unsigned>(done);
+    on_partial(partial);
   };
   const auto work = [&] {
     for (std::size_t i = next++; i < jobs.size(); i = next++) {
       if (stop.stop_requested()) return;
       try {
         results[i] = jobs[i].job.run(stop);
-        if (i < current_jobs && results[i] && ++current_done == current_jobs && on_current &&
-            !stop.stop_requested() && current_jobs < jobs.size())
-          hand_on_current();
+        if (!results[i] || stop.stop_requested()) continue;
+        const std::size_t c = jobs[i].condition;
+        if (--running[c] != 0) continue;
+        if (c == 0 && on_current && alternatives.size() > 0) hand_on_current();
+        if (on_partial && alternatives.size() > 1) hand_on_partial();
       } catch (...) {
         std::lock_guard lock(failure_mutex);
         if (!failure) failure = std::current_exception();
@@ -339,10 +392,14 @@ std::optional<EvaluationResult> RiskEngineEvaluator::evaluate_ship(const risk::A
     return t;
   };
   result.live.push_back(live_track(now, true));
-  for (const risk::AssessedAlternative& a : assessed)
+  for (const risk::AssessedAlternative& a : assessed) {
     result.live.push_back(live_track(a.risk, false));
+    out.alternatives.push_back(alternative_risk(a.risk));
+  }
   out.ensemble_size = static_cast<unsigned>(ensemble.members);
+  out.alternatives_planned = static_cast<unsigned>(alternatives.size());
   out.alternatives_evaluated = static_cast<unsigned>(alternatives.size());
+  out.stage = RiskStage::kComplete;
   return result;
 }
 

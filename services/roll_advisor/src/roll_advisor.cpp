@@ -6,6 +6,7 @@
 #include <cmath>
 #include <fstream>
 #include <functional>
+#include <tuple>
 
 #include "sas/core/check.h"
 #include "sas/core/constants.h"
@@ -87,6 +88,8 @@ RollAdvisor::RollAdvisor(RollAdvisorSettings settings, const Clock& clock, RiskE
   evaluator_.set_ready_callback([this] { on_evaluator_ready(); });
   evaluator_.set_current_risk_callback(
       [this](const RollRisk& risk) { publish_current_risk(risk); });
+  evaluator_.set_partial_risk_callback(
+      [this](const RollRisk& risk) { publish_partial_risk(risk); });
 }
 
 RollAdvisor::~RollAdvisor() { stop(); }
@@ -113,6 +116,7 @@ void RollAdvisor::stop() {
   if (health_thread_.joinable()) health_thread_.join();
   // No evaluation runs any more, so no current risk is in flight.
   evaluator_.set_current_risk_callback({});
+  evaluator_.set_partial_risk_callback({});
   publish_health_now();  // state stopping: the last word of the service
 }
 
@@ -311,6 +315,9 @@ void RollAdvisor::evaluation_loop(std::stop_token stop) {
     running_spectrum_stamp_ = inputs->spectrum.stamp_ns;
     running_loading_stamp_ = inputs->loading.stamp_ns;
     current_published_ = false;
+    running_assessment_id_ = next_assessment_id_++;
+    running_revision_ = 0;
+    running_measured_roll_ = inputs->measured_roll;
     running_ = true;
     ++started_;
     const auto began = std::chrono::steady_clock::now();
@@ -365,11 +372,8 @@ void RollAdvisor::evaluation_loop(std::stop_token stop) {
       result->polar->source_risk_evaluation_id = risk.evaluation_id;  // its live cells
     lock.unlock();
 
-    // Publish outside the lock: inputs keep flowing while DDS writes.
-    guarded("risk publication", [&] {
-      outputs_.publish_risk(risk);
-      if (result->polar) outputs_.publish_polar(*result->polar);
-    });
+    // Outside the lock: inputs keep flowing while DDS writes. The alert logic first, so the
+    // risk names the roll alert it raised or holds.
     guarded("roll alert", [&] {
       if (alert_logic_ != nullptr) {
         std::lock_guard alert_lock(alert_mutex_);
@@ -380,6 +384,11 @@ void RollAdvisor::evaluation_loop(std::stop_token stop) {
           alert_logic_->on_risk(risk, clock_.now(), alerts_);
       }
     });
+    stamp_roll_alert(risk);
+    guarded("risk publication", [&] {
+      outputs_.publish_risk(risk);
+      if (result->polar) outputs_.publish_polar(*result->polar);
+    });
     lock.lock();
     ++completed_;
     last_evaluation_failed_ = false;
@@ -389,7 +398,15 @@ void RollAdvisor::evaluation_loop(std::stop_token stop) {
 }
 
 void RollAdvisor::stamp_risk_locked(RollRisk& risk, std::chrono::steady_clock::time_point now) {
-  risk.evaluation_id = next_evaluation_id_++;
+  // RollRiskV1 numbers what it publishes (the current and the complete risk); V2 numbers the
+  // evaluation and revises it per stage.
+  if (risk.stage != RiskStage::kAlternativesPartial) risk.evaluation_id = next_evaluation_id_++;
+  risk.assessment_id = running_assessment_id_;
+  risk.revision = running_revision_++;
+  if (risk.from_measured_roll && running_measured_roll_) {
+    risk.start_roll_rad = running_measured_roll_->angle_rad;
+    risk.start_roll_rate_rad_s = running_measured_roll_->rate_rad_s;
+  }
   if (risk.stamp_ns == 0) risk.stamp_ns = clock_.now();
   risk.nav_stamp_ns = running_nav_stamp_;
   risk.spectrum_stamp_ns = running_spectrum_stamp_;
@@ -412,13 +429,30 @@ void RollAdvisor::publish_current_risk(RollRisk risk) {
     // Newer input came while the current condition was protected: its alternatives give way.
     if (pending_) current_evaluation_.request_stop();
   }
-  guarded("risk publication", [&] { outputs_.publish_risk(risk); });
   guarded("roll alert", [&] {
     if (alert_logic_ != nullptr) {
       std::lock_guard alert_lock(alert_mutex_);
       alert_logic_->on_risk(risk, clock_.now(), alerts_);
     }
   });
+  stamp_roll_alert(risk);
+  guarded("risk publication", [&] { outputs_.publish_risk(risk); });
+}
+
+void RollAdvisor::publish_partial_risk(RollRisk risk) {
+  {
+    std::lock_guard lock(mutex_);
+    if (!running_ || current_evaluation_.stop_requested() || !current_published_) return;
+    stamp_risk_locked(risk, std::chrono::steady_clock::now());
+  }
+  stamp_roll_alert(risk);
+  guarded("risk publication", [&] { outputs_.publish_risk(risk); });
+}
+
+void RollAdvisor::stamp_roll_alert(RollRisk& risk) const {
+  if (alert_logic_ == nullptr) return;
+  std::lock_guard alert_lock(alert_mutex_);
+  std::tie(risk.alert_level, risk.alert_rule) = alert_logic_->roll_alert();
 }
 
 bool RollAdvisor::wait_for_completed(std::uint64_t count, std::chrono::milliseconds timeout) const {

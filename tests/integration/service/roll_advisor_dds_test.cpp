@@ -115,6 +115,46 @@ TEST(RollAdvisorDds, InputsGiveRiskPolarAlertAndHealthAndCommandsReachTheAlertLo
   EXPECT_EQ(find_input(health, "rt/bam/alert_commands")->accepted(), 1U);
 }
 
+// Issues 21 and 24: rt/prr/risk_v2 carries every stage of an evaluation (here the fake's
+// current risk, then two of its three alternatives, held there), rt/prr/risk only the
+// current and the complete risk; both name the same inputs.
+TEST(RollAdvisorDds, TheStagesOfAnEvaluationArriveOnRiskV2) {
+  dc::DomainIdLock domain;
+  Service service(domain.domain_id());
+  service.evaluator.progressive = true;
+  service.evaluator.partial_stages = 2;
+  service.evaluator.hold_alternatives = true;
+  Peer peer(domain.domain_id());
+  ASSERT_TRUE(eventually([&] { return peer.matched(); }));
+  peer.send(test::loading_sample(now()));
+  peer.send(test::spectrum_sample(now(), 5.0));
+  peer.stream_nav(45.0, 12.0);
+  ASSERT_TRUE(eventually([&] {
+    peer.poll();
+    return !peer.risks_v2.empty() && peer.risks_v2.back().alternatives_evaluated() == 2;
+  }));
+  const sas::dds::RollRiskV2 partial = peer.risks_v2.back();
+  EXPECT_EQ(partial.stage(), sas::dds::STAGE_ALTERNATIVES_PARTIAL);
+  EXPECT_EQ(partial.alternatives_planned(), 3U);
+  EXPECT_EQ(partial.alternatives().size(), 2U);
+  EXPECT_EQ(partial.advice_status(), sas::dds::ADVICE_PENDING);
+  EXPECT_NEAR(partial.condition().heading_deg(), 45.0, 1e-9);
+  ASSERT_FALSE(peer.risks.empty());
+  EXPECT_EQ(peer.risks.back().alternatives_evaluated(), 0U);  // V1: the current risk so far
+
+  service.evaluator.hold_alternatives = false;
+  ASSERT_TRUE(eventually([&] {
+    peer.poll();
+    return peer.risks_v2.back().stage() == sas::dds::STAGE_COMPLETE && !peer.risks.empty() &&
+           peer.risks.back().alternatives_evaluated() == 3;
+  }));
+  const sas::dds::RollRiskV2& complete = peer.risks_v2.back();
+  EXPECT_EQ(complete.evaluation_id(), partial.evaluation_id());
+  EXPECT_GT(complete.revision(), partial.revision());
+  EXPECT_EQ(complete.nav_stamp_utc_ns(), peer.risks.back().nav_stamp_utc_ns());
+  EXPECT_EQ(complete.forecast_start(), sas::dds::START_CONFIGURED_SEED);
+}
+
 TEST(RollAdvisorDds, InvalidInputIsRejectedAndNamedInHealth) {
   dc::DomainIdLock domain;
   Service service(domain.domain_id());

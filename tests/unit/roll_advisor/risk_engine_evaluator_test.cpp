@@ -107,6 +107,66 @@ TEST(RiskEngineEvaluator, TheCurrentRiskComesFirstThenTheCompleteOne) {
   EXPECT_TRUE(current.empty());
 }
 
+// Issue 21: the alternatives are handed on as they finish, between the current risk and the
+// complete one: each partial risk has more of them than the one before (never all: the
+// complete risk follows), says how many of how many, keeps the advice pending, and lists
+// exactly the figures the complete risk then gives those tracks (the same members).
+TEST(RiskEngineEvaluator, AlternativesArePublishedProgressivelyAsTheyFinish) {
+  RiskEngineEvaluator evaluator(c11_lc1(), "LC1", head_sea_settings());
+  EvaluationInputs inputs = head_sea_inputs();
+  inputs.parameters.ensemble_size = 2;
+  inputs.parameters.horizon_s = 120.0;
+  inputs.parameters.alternative_heading_offsets_rad = {sas::deg_to_rad(-60.0),
+                                                       sas::deg_to_rad(60.0)};
+  inputs.parameters.alternative_speed_offsets_m_s = {sas::kn_to_m_s(-4.6)};
+  inputs.parameters.live_alternatives = 0;  // every cleared track
+  std::vector<RollRisk> current, partial;
+  evaluator.set_current_risk_callback([&](const RollRisk& risk) { current.push_back(risk); });
+  evaluator.set_partial_risk_callback([&](const RollRisk& risk) { partial.push_back(risk); });
+  const std::optional<EvaluationResult> result = evaluator.evaluate(inputs, {});
+  ASSERT_TRUE(result);
+  const RollRisk& complete = result->risk;
+  const unsigned planned = complete.alternatives_planned;
+  std::printf("%u alternatives, %zu partial stages\n", planned, partial.size());
+  ASSERT_GE(planned, 3U);
+  EXPECT_EQ(complete.stage, RiskStage::kComplete);
+  EXPECT_EQ(complete.alternatives_evaluated, planned);
+  ASSERT_EQ(complete.alternatives.size(), planned);
+  ASSERT_EQ(current.size(), 1U);
+  EXPECT_EQ(current[0].stage, RiskStage::kCurrentCondition);
+  EXPECT_EQ(current[0].alternatives_planned, planned);
+  EXPECT_TRUE(current[0].alternatives.empty());
+  ASSERT_FALSE(partial.empty());
+  unsigned before = 0;
+  for (const RollRisk& p : partial) {
+    EXPECT_EQ(p.stage, RiskStage::kAlternativesPartial);
+    EXPECT_EQ(p.advice, AdviceStatus::kPending);
+    EXPECT_FALSE(p.recommendation.has_value());
+    EXPECT_EQ(p.alternatives_planned, planned);
+    EXPECT_GT(p.alternatives_evaluated, before);
+    EXPECT_LT(p.alternatives_evaluated, planned);
+    ASSERT_EQ(p.alternatives.size(), p.alternatives_evaluated);
+    EXPECT_DOUBLE_EQ(p.p95_max_roll_rad, complete.p95_max_roll_rad);
+    for (const AlternativeRisk& a : p.alternatives) {
+      const auto same =
+          std::find_if(complete.alternatives.begin(), complete.alternatives.end(),
+                       [&](const AlternativeRisk& c) {
+                         return c.heading_rad == a.heading_rad && c.speed_m_s == a.speed_m_s;
+                       });
+      ASSERT_NE(same, complete.alternatives.end());
+      EXPECT_DOUBLE_EQ(a.p95_max_roll_rad, same->p95_max_roll_rad);
+      EXPECT_EQ(a.exceedance_probability, same->exceedance_probability);
+    }
+    before = p.alternatives_evaluated;
+  }
+  // A stopped evaluation hands nothing on.
+  partial.clear();
+  std::stop_source stopped;
+  stopped.request_stop();
+  EXPECT_FALSE(evaluator.evaluate(inputs, stopped.get_token()));
+  EXPECT_TRUE(partial.empty());
+}
+
 // Issue 21: a +-90 deg fan with speed changes, thinned to live ensembles for the tracks the
 // screening clears (the only ones the advice may recommend), the nearest first: the live
 // alternatives are exactly the `live_alternatives` cheapest cleared tracks, and 0 keeps every

@@ -10,6 +10,8 @@ inline constexpr const char* kAttitudeTopic = "rt/nav/attitude";
 inline constexpr const char* kWaveSpectrumTopic = "rt/env/wave_spectrum";
 inline constexpr const char* kLoadingTopic = "rt/ship/loading";
 inline constexpr const char* kRollRiskTopic = "rt/prr/risk";
+/// RollRiskV2 (idl/roll_risk.idl): every stage of an evaluation, with the alert's rule.
+inline constexpr const char* kRollRiskV2Topic = "rt/prr/risk_v2";
 inline constexpr const char* kPolarTopic = "rt/prr/polar";
 /// Parametric roll detected in the measured motions (idl/parametric_roll_detection.idl).
 inline constexpr const char* kDetectionTopic = "rt/prr/detection";

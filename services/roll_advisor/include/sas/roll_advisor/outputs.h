@@ -1,6 +1,6 @@
-// The service's plain output structs, converted to DDS (RollRiskV1, PolarLookupV1, AlertV1,
-// ServiceHealthV1) on publication. SI units and radians inside; angles true, clockwise from
-// north; roll is an amplitude. NaN marks a number as not available.
+// The service's plain output structs, converted to DDS (RollRiskV1 and RollRiskV2,
+// PolarLookupV1, AlertV1, ServiceHealthV1) on publication. SI units and radians inside; angles
+// true, clockwise from north; roll is an amplitude. NaN marks a number as not available.
 #pragma once
 
 #include <cstdint>
@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "sas/core/constants.h"
 #include "sas/monitor/parametric_roll_detector.h"
 #include "sas/roll_advisor/clock.h"
 #include "sas/roll_advisor/inputs.h"
@@ -49,12 +50,45 @@ enum class AdviceStatus {
   kPending           ///< the current condition's risk, published before the alternatives
 };
 
+/// Which stage of one evaluation a risk is: the current track alone (published first), the
+/// alternatives finished so far (RollRiskV2 only), or all of them with the advice.
+enum class RiskStage { kCurrentCondition, kAlternativesPartial, kComplete };
+
+/// The roll alert after an assessment, and the rule that raised or holds it (the alert
+/// logic's, with its hysteresis; risk::RollAlertPolicy).
+enum class RiskAlertLevel { kNone, kCaution, kWarning, kAlarm };
+enum class RiskAlertRule {
+  kNone,
+  kScreeningOnly,         ///< caution: the screening alone, predicted roll below warning
+  kPredictedOverWarning,  ///< warning: p95 above the warning angle
+  kPredictedOverAlarm,    ///< alarm: p95 above the alarm angle
+  kExceedanceOverAlarm    ///< alarm: P(max roll > alarm angle) above its limit
+};
+
+/// One alternative track the live ensemble assessed.
+struct AlternativeRisk {
+  double heading_rad = 0.0;  // true
+  double speed_m_s = 0.0;    // through water
+  double expected_max_roll_rad = 0.0;
+  double p95_max_roll_rad = 0.0;
+  std::vector<double> exceedance_probability;  // per threshold of RollRisk::exceedance
+};
+
 struct RollRisk {
   TimeNs stamp_ns = 0;
-  std::uint64_t evaluation_id = 0;  // set by the service
-  /// The members started from the measured roll (rt/nav/attitude), not the configured seed.
-  /// Not yet in RollRiskV1 (needs a RollRiskV2).
+  /// RollRiskV1's: one per publication on rt/prr/risk (the current condition's, then the
+  /// complete risk's), set by the service; partial stages take none.
+  std::uint64_t evaluation_id = 0;
+  /// RollRiskV2's: one per evaluation, the same in all its stages, and the stage's number
+  /// within it (set by the service).
+  std::uint64_t assessment_id = 0;
+  std::uint32_t revision = 0;
+  RiskStage stage = RiskStage::kComplete;
+  /// The members started from the measured roll (rt/nav/attitude), not the configured seed,
+  /// at this angle and rate (set by the service; NaN with the seed).
   bool from_measured_roll = false;
+  double start_roll_rad = kNaN;
+  double start_roll_rate_rad_s = kNaN;
   EvaluatedCondition condition;
   double horizon_s = 0.0;
   double expected_max_roll_rad = 0.0;
@@ -65,7 +99,11 @@ struct RollRisk {
   std::optional<Recommendation> recommendation;
   AdviceStatus advice = AdviceStatus::kNotNeeded;
   unsigned ensemble_size = 0;
-  unsigned alternatives_evaluated = 0;
+  unsigned alternatives_planned = 0;          // the evaluation's live alternatives
+  unsigned alternatives_evaluated = 0;        // of those, finished (listed in `alternatives`)
+  std::vector<AlternativeRisk> alternatives;  // nearest first
+  RiskAlertLevel alert_level = RiskAlertLevel::kNone;  // set by the service from its alert logic
+  RiskAlertRule alert_rule = RiskAlertRule::kNone;
   double computation_time_s = 0.0;  // set by the service when 0
   TimeNs nav_stamp_ns = 0;          // the input stamps the evaluation used (set by the service)
   TimeNs spectrum_stamp_ns = 0;

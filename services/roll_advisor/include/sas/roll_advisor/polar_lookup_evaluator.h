@@ -34,6 +34,9 @@ class PolarLookupEvaluator final : public RiskEvaluator {
   void set_current_risk_callback(std::function<void(const RollRisk&)> current) override {
     inner_.set_current_risk_callback(std::move(current));
   }
+  void set_partial_risk_callback(std::function<void(const RollRisk&)> partial) override {
+    inner_.set_partial_risk_callback(std::move(partial));
+  }
   void set_ready_callback(std::function<void()> ready) override {
     inner_.set_ready_callback(std::move(ready));
   }

@@ -48,6 +48,8 @@ class RiskAlertLogic final : public AlertLogic {
   /// does; the text changes only with the whole degree and second, so the revision does not
   /// count every analysis.
   void on_detection(const MotionDetection& detection, TimeNs now, AlertSink& sink) override;
+  /// The policy's level and reason.
+  std::pair<RiskAlertLevel, RiskAlertRule> roll_alert() const override;
   /// Replays the restored alerts into the alert manager (risk_alert_logic_restore.cpp).
   void restore(const std::vector<Alert>& alerts, TimeNs now, AlertSink& sink) override;
   /// The manager's alerts exactly and the policy's hysteresis (risk_alert_logic_restore.cpp).

@@ -65,6 +65,9 @@ class RiskEngineEvaluator final : public RiskEvaluator {
   /// The current track's risk is handed on as soon as its members are done (before the
   /// alternatives'), when there are alternatives to wait for.
   void set_current_risk_callback(std::function<void(const RollRisk&)> current) override;
+  /// Each alternative's risk is handed on as its members are done (the nearest first, as they
+  /// are planned), with the current track's and those finished before it.
+  void set_partial_risk_callback(std::function<void(const RollRisk&)> partial) override;
 
  private:
   std::optional<EvaluationResult> evaluate_ship(const risk::AssessedShip& ship,
@@ -95,10 +98,12 @@ class RiskEngineEvaluator final : public RiskEvaluator {
   std::string loading_name_;
   RiskEngineSettings settings_;
   std::function<void(const RollRisk&)> current_risk_callback() const;
+  std::function<void(const RollRisk&)> partial_risk_callback() const;
 
   std::mutex ready_mutex_;
   mutable std::mutex current_mutex_;
   std::function<void(const RollRisk&)> current_;
+  std::function<void(const RollRisk&)> partial_;
   mutable std::mutex advice_mutex_;
   mutable std::optional<risk::ShipTrackOverWater> last_advice_;
   std::function<void()> ready_;

@@ -9,6 +9,7 @@
 #include <stdexcept>
 #include <stop_token>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "sas/roll_advisor/alert_logic_state.h"
@@ -71,6 +72,13 @@ class RiskEvaluator {
   /// time. Not called for a stopped evaluation. An empty function detaches. The service sets it
   /// before its first evaluation; an evaluator that assesses everything at once ignores it.
   virtual void set_current_risk_callback(std::function<void(const RollRisk&)> /*current*/) {}
+  /// `partial` is called after the current risk, from the worker that finished an
+  /// alternative's last member, with the current condition's risk and every alternative
+  /// finished so far (stage kAlternativesPartial, advice pending, alternatives_evaluated of
+  /// alternatives_planned, more each call); not for the last alternative (the complete result
+  /// follows) nor for a stopped evaluation. Calls of one evaluation never overlap. An empty
+  /// function detaches.
+  virtual void set_partial_risk_callback(std::function<void(const RollRisk&)> /*partial*/) {}
 };
 
 /// Receives alerts for publication on rt/bam/alerts.
@@ -121,6 +129,11 @@ class AlertLogic {
   /// Each analysis of the measured motions (rt/prr/detection). The default raises nothing.
   virtual void on_detection(const MotionDetection& /*detection*/, TimeNs /*now*/,
                             AlertSink& /*sink*/) {}
+  /// The roll alert's level and rule after the last on_risk()/on_advice(), for the risk
+  /// message (RollRiskV2). The default: none.
+  virtual std::pair<RiskAlertLevel, RiskAlertRule> roll_alert() const {
+    return {RiskAlertLevel::kNone, RiskAlertRule::kNone};
+  }
   /// At start, before any other call: the alerts that were not normal when the service last
   /// wrote its durable state. The logic takes them up and publishes them. The default keeps
   /// nothing across restarts (a logic without alerts of its own).

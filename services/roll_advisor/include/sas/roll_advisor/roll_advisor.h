@@ -119,6 +119,11 @@ class RollAdvisor {
   // The current condition's risk of the running evaluation, handed on by the evaluator before
   // its alternatives are done: published at once, and the alert logic assesses it.
   void publish_current_risk(RollRisk risk);
+  // The alternatives finished so far (RollRiskV2 only): published at once, the alert logic
+  // not asked (the complete risk brings the advice).
+  void publish_partial_risk(RollRisk risk);
+  // The roll alert's level and rule after the alert logic saw `risk` (for RollRiskV2).
+  void stamp_roll_alert(RollRisk& risk) const;
   // The evaluation id, stamps and time of a risk of the running evaluation (under the lock).
   void stamp_risk_locked(RollRisk& risk, std::chrono::steady_clock::time_point now);
   void health_loop(std::stop_token stop);
@@ -151,6 +156,10 @@ class RollAdvisor {
   std::chrono::steady_clock::time_point running_began_{};
   bool last_was_cancelled_ = false;  // the latest evaluation ended cancelled by newer input
   std::uint64_t next_evaluation_id_ = 1;
+  // RollRiskV2: the running evaluation's number, its next revision and its measured start.
+  std::uint64_t next_assessment_id_ = 1, running_assessment_id_ = 0;
+  std::uint32_t running_revision_ = 0;
+  std::optional<MeasuredRollState> running_measured_roll_;
   std::uint64_t started_ = 0, completed_ = 0, cancelled_ = 0, failed_ = 0;
   std::uint64_t evaluation_deadline_misses_ = 0;
   double last_computation_time_s_;
