@@ -10,7 +10,8 @@ if(SAS_BENCH_SOURCES)
   # Benchmarks are measured by hand (build/bin/sas_bench); ctest only checks that they run.
   # The database builds (tens of seconds each) and the service evaluation with its shipboard
   # configuration (20 evaluations of seconds each) are left out of the smoke run.
+  set(SAS_BENCH_LEFT_OUT "HydroDatabase|ServiceEvaluationDefaultConfig|SupersededEvaluationStops")
   add_test(NAME bench_smoke COMMAND sas_bench --benchmark_min_time=0.01
-                                    --benchmark_filter=-HydroDatabase|ServiceEvaluationDefaultConfig)
+                                    --benchmark_filter=-${SAS_BENCH_LEFT_OUT})
   set_tests_properties(bench_smoke PROPERTIES LABELS bench)
 endif()

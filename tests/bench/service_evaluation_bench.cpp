@@ -83,18 +83,22 @@ void BM_ServiceEvaluationDefaultConfig(benchmark::State& state) {
     state.SkipWithError("no ship model within 600 s");
     return;
   }
-  Clock::time_point began, current_at;
+  Clock::time_point began, current_at, first_partial_at;
   evaluator.set_current_risk_callback([&](const ra::RollRisk&) { current_at = Clock::now(); });
+  evaluator.set_partial_risk_callback([&](const ra::RollRisk&) {
+    if (first_partial_at == Clock::time_point{}) first_partial_at = Clock::now();
+  });
   ra::EvaluationInputs inputs;
   inputs.now_ns = kStamp;
   inputs.spectrum = storm();
   inputs.loading = config.initial_loading;
   inputs.parameters = config.risk;
-  std::vector<double> current_ms, complete_ms, alternatives;
+  std::vector<double> current_ms, first_partial_ms, complete_ms, alternatives;
   for (auto _ : state) {
     for (int trigger = 0; trigger < 20; ++trigger) {
       inputs.nav = nav_at(5.0 * trigger);
       current_at = {};
+      first_partial_at = {};
       began = Clock::now();
       const std::optional<ra::EvaluationResult> result = evaluator.evaluate(inputs, {});
       const Clock::time_point done = Clock::now();
@@ -107,11 +111,15 @@ void BM_ServiceEvaluationDefaultConfig(benchmark::State& state) {
       };
       complete_ms.push_back(ms(done));
       current_ms.push_back(current_at == Clock::time_point{} ? ms(done) : ms(current_at));
+      first_partial_ms.push_back(first_partial_at == Clock::time_point{} ? ms(done)
+                                                                         : ms(first_partial_at));
       alternatives.push_back(result->risk.alternatives_evaluated);
     }
   }
   state.counters["current_p50_ms"] = nearest_rank(current_ms, 0.5);
   state.counters["current_p99_ms"] = nearest_rank(current_ms, 0.99);
+  state.counters["first_alternative_p50_ms"] = nearest_rank(first_partial_ms, 0.5);
+  state.counters["first_alternative_p99_ms"] = nearest_rank(first_partial_ms, 0.99);
   state.counters["alternatives_p50_ms"] = nearest_rank(complete_ms, 0.5);
   state.counters["alternatives_p99_ms"] = nearest_rank(complete_ms, 0.99);
   state.counters["live_alternatives_min"] =
@@ -119,6 +127,51 @@ void BM_ServiceEvaluationDefaultConfig(benchmark::State& state) {
   state.counters["triggers"] = static_cast<double>(complete_ms.size());
 }
 BENCHMARK(BM_ServiceEvaluationDefaultConfig)->Unit(benchmark::kSecond)->Iterations(1);
+
+// Issue 21: a superseded evaluation stops within 50 ms. The same evaluation is stopped 100,
+// 300 and 500 ms (inside the current condition's members) and 1, 2 and 4 s after it began (in
+// the alternatives'), each 4 times; the time from the stop request to evaluate()'s return,
+// p50 and max over the 24, are counters.
+void BM_SupersededEvaluationStops(benchmark::State& state) {
+  const ra::ServiceConfig config =
+      ra::load_service_config(std::string(SAS_SOURCE_DIR) + "/config/service/default.pbtxt");
+  const std::unique_ptr<ra::RiskWiring> wiring = ra::wire_risk(config);
+  ra::RiskEvaluator& evaluator = *wiring->engine;
+  const auto until = Clock::now() + 600s;
+  while (!evaluator.status().ready && Clock::now() < until) std::this_thread::sleep_for(50ms);
+  if (!evaluator.status().ready) {
+    state.SkipWithError("no ship model within 600 s");
+    return;
+  }
+  ra::EvaluationInputs inputs;
+  inputs.now_ns = kStamp;
+  inputs.spectrum = storm();
+  inputs.loading = config.initial_loading;
+  inputs.parameters = config.risk;
+  inputs.nav = nav_at(0.0);
+  std::vector<double> stop_ms;
+  for (auto _ : state) {
+    for (const auto after : {100ms, 300ms, 500ms, 1000ms, 2000ms, 4000ms}) {
+      for (int repeat = 0; repeat < 4; ++repeat) {
+        std::stop_source stop;
+        Clock::time_point returned;
+        std::jthread run([&] {
+          (void)evaluator.evaluate(inputs, stop.get_token());
+          returned = Clock::now();
+        });
+        std::this_thread::sleep_for(after);
+        const Clock::time_point requested = Clock::now();
+        stop.request_stop();
+        run.join();
+        stop_ms.push_back(std::chrono::duration<double, std::milli>(returned - requested).count());
+      }
+    }
+  }
+  state.counters["stop_p50_ms"] = nearest_rank(stop_ms, 0.5);
+  state.counters["stop_max_ms"] = *std::max_element(stop_ms.begin(), stop_ms.end());
+  state.counters["stops"] = static_cast<double>(stop_ms.size());
+}
+BENCHMARK(BM_SupersededEvaluationStops)->Unit(benchmark::kSecond)->Iterations(1);
 
 }  // namespace
 #endif  // SAS_HAVE_RISK

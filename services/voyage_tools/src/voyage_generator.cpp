@@ -49,7 +49,8 @@ double VoyageScript::duration_s() const {
   return total;
 }
 
-VoyageScript parse_voyage_script(const std::string& text, const std::string& origin) {
+VoyageScript parse_voyage_script(const std::string& text, const std::string& origin,
+                                 const std::filesystem::path& folder) {
   sas::voyage::v1::VoyageScript message;
   io::parse_text_proto(text, origin, message);
   SAS_THROW_UNLESS(message.has_schema_version() && message.schema_version() == 1, origin,
@@ -144,11 +145,33 @@ VoyageScript parse_voyage_script(const std::string& text, const std::string& ori
     SAS_THROW_UNLESS(!command.source.empty(), origin, ": ", field, "source is missing");
     script.commands.push_back(command);
   }
+
+  if (message.has_attitude()) {
+    const auto& in = message.attitude();
+    SAS_THROW_UNLESS(!in.record_csv().empty(), origin, ": attitude.record_csv is missing");
+    SAS_THROW_UNLESS(!in.sensor().empty(), origin, ": attitude.sensor is missing");
+    VoyageAttitude attitude;
+    attitude.record = folder / in.record_csv();
+    attitude.start_s =
+        required(origin, "attitude.start_s", in.has_start_s(), in.start_s(), 0.0, duration, "s");
+    attitude.roll_noise_deg = required(origin, "attitude.roll_noise_deg", in.has_roll_noise_deg(),
+                                       in.roll_noise_deg(), 0.0, 1.0, "deg");
+    attitude.pitch_noise_deg =
+        required(origin, "attitude.pitch_noise_deg", in.has_pitch_noise_deg(), in.pitch_noise_deg(),
+                 0.0, 1.0, "deg");
+    attitude.noise_seed =
+        static_cast<std::uint32_t>(required(origin, "attitude.noise_seed", in.has_noise_seed(),
+                                            in.noise_seed(), 0.0, 4294967295.0, ""));
+    read_attitude_record(attitude, origin);
+    script.attitude = std::move(attitude);
+    script.attitude_sensor = in.sensor();
+  }
   return script;
 }
 
 VoyageScript load_voyage_script(const std::filesystem::path& path) {
-  return parse_voyage_script(io::read_text_file(path.string(), "voyage script"), path.string());
+  return parse_voyage_script(io::read_text_file(path.string(), "voyage script"), path.string(),
+                             path.parent_path());
 }
 
 NavPoint nav_at(const VoyageScript& script, double offset_s) {
@@ -239,6 +262,11 @@ std::vector<TimedSample> render_voyage(const VoyageScript& script) {
     command.instance(scripted.instance);
     command.source(scripted.source);
     samples.push_back(timed_sample(command, at(scripted.at_s)));
+  }
+  if (script.attitude) {
+    for (TimedSample& sample : render_attitude(*script.attitude, script.start_ns, duration,
+                                               source + ":" + script.attitude_sensor))
+      samples.push_back(std::move(sample));
   }
   std::stable_sort(samples.begin(), samples.end(), [](const TimedSample& a, const TimedSample& b) {
     return a.log_time_ns < b.log_time_ns;

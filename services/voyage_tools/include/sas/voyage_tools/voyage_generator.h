@@ -1,16 +1,19 @@
 // `sas voyage generate`: a scripted voyage (proto/voyage_script.proto, protobuf text) rendered
 // into the input samples a ship would publish: rt/ship/loading at the start, rt/nav/state every
 // nav_period_s along the legs, rt/env/wave_spectrum every spectrum_period_s with the storm's
-// Hs and Tp at that time, and the scripted alert commands. Pure: no DDS, no clock.
+// Hs and Tp at that time, the scripted alert commands, and rt/nav/attitude from a motion record
+// when the script names one (voyage_attitude.h). Pure: no DDS, no clock.
 #pragma once
 
 #include <cstdint>
 #include <filesystem>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include "sas/voyage_tools/input_samples.h"
 #include "sas/voyage_tools/timed_sample.h"
+#include "sas/voyage_tools/voyage_attitude.h"
 
 namespace sas::voyage_tools {
 
@@ -51,6 +54,8 @@ struct VoyageScript {
   std::vector<VoyageLeg> legs;
   VoyageStorm storm;
   std::vector<VoyageCommand> commands;
+  std::optional<VoyageAttitude> attitude;  // with its record read
+  std::string attitude_sensor;             // "mru1"
 
   double duration_s() const;
 };
@@ -58,8 +63,10 @@ struct VoyageScript {
 /// Reads and validates a script file. Throws sas::InputError naming the file, the field and
 /// the value (unknown fields, a wrong schema_version, a missing or out-of-range number).
 VoyageScript load_voyage_script(const std::filesystem::path& path);
-/// The same from protobuf text; `origin` names it in errors.
-VoyageScript parse_voyage_script(const std::string& text, const std::string& origin);
+/// The same from protobuf text; `origin` names it in errors; the attitude record's path is
+/// relative to `folder` (the script's; empty: the working directory).
+VoyageScript parse_voyage_script(const std::string& text, const std::string& origin,
+                                 const std::filesystem::path& folder = {});
 
 /// Heading [deg] and speed [kn] at `offset_s` from the start (legs with their turns).
 struct NavPoint {
