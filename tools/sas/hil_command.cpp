@@ -158,7 +158,8 @@ void register_hil(CLI::App& app) {
                       "time after the source and after each fault that outputs still count");
   command->add_option("--fault", o->faults,
                       "KIND@START_S[+DURATION_S]; KIND: stale-radar, invalid-heading, duplicate, "
-                      "out-of-order, publisher-restart");
+                      "out-of-order, publisher-restart, and with attitude in the source "
+                      "frozen-attitude, attitude-spike, roll-drift");
   command->add_option("--faults", o->fault_file, "fault schedule file: KIND START_S [DURATION_S]");
   command->add_option("--nav-deadline-s", o->rig.nav_deadline_s,
                       "offered nav deadline (<= the service's requested one)");

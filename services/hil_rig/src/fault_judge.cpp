@@ -47,12 +47,14 @@ FaultJudge::FaultJudge(std::vector<Fault> schedule, double grace_s) : grace_s_(g
 void FaultJudge::on_health(const roll_advisor::HealthReport& health, double t_s) {
   const InputHealth* nav = input_of(health, dds_common::kNavStateTopic);
   const InputHealth* spectrum = input_of(health, dds_common::kWaveSpectrumTopic);
+  const InputHealth* attitude = input_of(health, dds_common::kAttitudeTopic);
   for (std::size_t i = 0; i < outcomes_.size(); ++i) {
     FaultOutcome& outcome = outcomes_[i];
     Baseline& baseline = baselines_[i];
     if (t_s < outcome.fault.start_s) {
       // The counts just before the fault are what it must raise.
-      if (nav != nullptr) baseline = {nav->rejected, nav->deadline_misses};
+      if (nav != nullptr) baseline = {nav->rejected, nav->deadline_misses, 0};
+      if (attitude != nullptr) baseline.attitude_rejected = attitude->rejected;
       continue;
     }
     if (t_s > outcome.fault.end_s() + grace_s_ || !outcome.health_evidence.empty()) continue;
@@ -86,6 +88,20 @@ void FaultJudge::on_health(const roll_advisor::HealthReport& health, double t_s)
                                          nav->deadline_misses - baseline.nav_deadline_misses);
         }
         break;
+      case FaultKind::kFrozenAttitude:
+      case FaultKind::kAttitudeSpike:
+      case FaultKind::kRollDrift: {
+        const char* wanted = outcome.fault.kind == FaultKind::kFrozenAttitude  ? "frozen"
+                             : outcome.fault.kind == FaultKind::kAttitudeSpike ? "spike"
+                                                                               : "drifting offset";
+        if (attitude != nullptr && attitude->rejected > baseline.attitude_rejected &&
+            contains(attitude->last_rejection, wanted)) {
+          evidence = sas::detail::concat(attitude->topic, " rejected +",
+                                         attitude->rejected - baseline.attitude_rejected,
+                                         ", last: ", attitude->last_rejection);
+        }
+        break;
+      }
     }
     if (!evidence.empty()) {
       outcome.health_evidence = evidence;
@@ -118,6 +134,11 @@ void FaultJudge::on_alert(const roll_advisor::Alert& alert, double t_s) {
         break;
       case FaultKind::kPublisherRestart:
         matches = contains(alert.text, dds_common::kNavStateTopic) && contains(alert.text, "stale");
+        break;
+      case FaultKind::kFrozenAttitude:
+      case FaultKind::kAttitudeSpike:
+      case FaultKind::kRollDrift:
+        matches = contains(alert.text, dds_common::kAttitudeTopic);
         break;
     }
     if (matches) {

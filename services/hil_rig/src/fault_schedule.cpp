@@ -14,9 +14,14 @@ namespace sas::hil_rig {
 
 namespace {
 
+// The default set a soak cycles through (sources without attitude have them all).
 constexpr FaultKind kKinds[] = {FaultKind::kStaleRadar, FaultKind::kInvalidHeading,
                                 FaultKind::kDuplicateMessages, FaultKind::kOutOfOrderMessages,
                                 FaultKind::kPublisherRestart};
+constexpr FaultKind kAllKinds[] = {FaultKind::kStaleRadar,        FaultKind::kInvalidHeading,
+                                   FaultKind::kDuplicateMessages, FaultKind::kOutOfOrderMessages,
+                                   FaultKind::kPublisherRestart,  FaultKind::kFrozenAttitude,
+                                   FaultKind::kAttitudeSpike,     FaultKind::kRollDrift};
 
 // A whole-string finite number, or an error naming the field.
 double number(const std::string& text, const std::string& what, const char* field) {
@@ -49,13 +54,19 @@ const char* fault_name(FaultKind kind) {
       return "out-of-order";
     case FaultKind::kPublisherRestart:
       return "publisher-restart";
+    case FaultKind::kFrozenAttitude:
+      return "frozen-attitude";
+    case FaultKind::kAttitudeSpike:
+      return "attitude-spike";
+    case FaultKind::kRollDrift:
+      return "roll-drift";
   }
   return "?";
 }
 
 FaultKind parse_fault_kind(const std::string& name, const std::string& what) {
   std::string known;
-  for (FaultKind kind : kKinds) {
+  for (FaultKind kind : kAllKinds) {
     if (name == fault_name(kind)) return kind;
     known += known.empty() ? "" : ", ";
     known += fault_name(kind);
@@ -65,6 +76,7 @@ FaultKind parse_fault_kind(const std::string& name, const std::string& what) {
 }
 
 double default_duration_s(FaultKind kind) {
+  if (kind == FaultKind::kRollDrift) return 10.0;
   return kind == FaultKind::kPublisherRestart ? 2.0 : 1.0;
 }
 
@@ -165,6 +177,16 @@ ActiveFaults active_faults(const std::vector<Fault>& faults, double t_s) {
         break;
       case FaultKind::kPublisherRestart:
         active.publisher_down = true;
+        break;
+      case FaultKind::kFrozenAttitude:
+        active.frozen_attitude = true;
+        break;
+      case FaultKind::kAttitudeSpike:
+        active.attitude_spike = true;
+        break;
+      case FaultKind::kRollDrift:
+        active.roll_drift = true;
+        active.roll_drift_since_s = fault.start_s;
         break;
     }
   }

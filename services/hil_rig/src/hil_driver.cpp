@@ -213,6 +213,47 @@ void publish_restamped(vt::InputPublisher& publisher, const vt::TimedSample& tim
   }
 }
 
+// The motion sensor's faults on its samples (fault_schedule.h): a frozen sensor repeats the
+// last roll and pitch it gave before the fault; a spiking one puts every 5th roll 30 deg off; a
+// drifting one adds kRollDriftDegPerS per second of source time since the fault began.
+struct AttitudeFaults {
+  TimeNs last_stamp_ns = 0;
+  double held_roll_deg = 0.0, held_pitch_deg = 0.0;
+  bool holding = false;
+  int spike_count = 0;
+
+  void apply(const ActiveFaults& active, double drift_s, sas::dds::AttitudeV1& sample,
+             PublishedCounts& counts) {
+    if (active.frozen_attitude) {
+      if (!holding) {
+        holding = true;
+        if (counts.attitude == 0) {  // nothing given before: freeze this one
+          held_roll_deg = sample.roll_deg();
+          held_pitch_deg = sample.pitch_deg();
+        }
+      }
+      sample.roll_deg(held_roll_deg);
+      sample.pitch_deg(held_pitch_deg);
+      ++counts.attitude_frozen;
+    } else {
+      holding = false;
+    }
+    if (active.attitude_spike && spike_count++ % 5 == 0) {
+      const double roll = sample.roll_deg();
+      sample.roll_deg(roll > 60.0 ? roll - 30.0 : roll + 30.0);
+      ++counts.attitude_spikes;
+    }
+    if (active.roll_drift) {
+      sample.roll_deg(std::clamp(sample.roll_deg() + kRollDriftDegPerS * drift_s, -90.0, 90.0));
+      ++counts.attitude_drifted;
+    }
+    if (!active.frozen_attitude) {
+      held_roll_deg = sample.roll_deg();
+      held_pitch_deg = sample.pitch_deg();
+    }
+  }
+};
+
 // The simulated clock's own participant: a sensor gateway's restart must not stop the ship's time.
 class SimulatedClock {
  public:
@@ -307,10 +348,13 @@ HilReport run_hil(const vt::ReplaySource& source, const std::string& source_name
   validate(options);
   SAS_THROW_UNLESS(!source.empty(), "hil: ", source_name, " has no input samples");
   std::vector<NavRecord> navs;
+  std::vector<const vt::TimedSample*> attitudes;
   std::vector<const vt::TimedSample*> others;
   for (const vt::TimedSample& timed : source.samples()) {
     if (timed.topic == dc::kNavStateTopic) {
       navs.push_back({timed.log_time_ns, vt::decode<sas::dds::NavStateV1>(timed)});
+    } else if (timed.topic == dc::kAttitudeTopic) {
+      attitudes.push_back(&timed);
     } else {
       others.push_back(&timed);
     }
@@ -428,6 +472,11 @@ HilReport run_hil(const vt::ReplaySource& source, const std::string& source_name
   }
   WindowCloser windows(options, observed);
   int invalid_toggle = 0;
+  std::size_t next_attitude = 0;
+  while (next_attitude < attitudes.size() &&
+         attitudes[next_attitude]->log_time_ns <= navs.front().time_ns)
+    ++next_attitude;  // the warm-up's past: a motion sensor has no state to catch up
+  AttitudeFaults attitude_faults;
   auto tick = start;
   double t_s = 0.0;
   double source_offset_s = 0.0;
@@ -461,6 +510,30 @@ HilReport run_hil(const vt::ReplaySource& source, const std::string& source_name
       } else {
         publish_other(timed, stamp_at(t_s));
       }
+    }
+    // The motion sensor's samples that came due, at their own times, with its faults.
+    for (; next_attitude < attitudes.size() && attitudes[next_attitude]->log_time_ns <= source_ns;
+         ++next_attitude) {
+      if (!inputs.up()) {
+        ++counts.lost_in_restart;
+        continue;
+      }
+      const vt::TimedSample& timed = *attitudes[next_attitude];
+      // Simulated time: the sample's own; system time: now, less its lag behind the source.
+      const TimeNs lag_ns = roll_advisor::seconds_to_ns(
+          1e-9 * static_cast<double>(source_ns - timed.log_time_ns) / options.rate);
+      const TimeNs stamp =
+          options.simulated_clock ? static_cast<TimeNs>(timed.log_time_ns) : stamp_ns - lag_ns;
+      sas::dds::AttitudeV1 sample = vt::decode<sas::dds::AttitudeV1>(timed);
+      const double since_s =
+          active.roll_drift ? (t_s - active.roll_drift_since_s) * options.rate : 0.0;
+      attitude_faults.apply(active, since_s, sample, counts);
+      if (stamp <= attitude_faults.last_stamp_ns) continue;  // not newer: a sensor never resends
+      attitude_faults.last_stamp_ns = stamp;
+      sample.stamp_utc_ns(static_cast<unsigned long long>(stamp));
+      sample.receive_utc_ns(static_cast<unsigned long long>(stamp));
+      inputs.publisher().publish(sample);
+      ++counts.attitude;
     }
     // Navigation, interpolated, with the nav faults; a stamp not newer than the last (the
     // first tick after the warm-up in simulated time) is not sent.
@@ -557,6 +630,10 @@ io::JsonObject to_json(const HilReport& r) {
   published.set("spectra_withheld", r.published.spectra_withheld);
   published.set("lost_in_restart", r.published.lost_in_restart);
   published.set("publisher_restarts", r.published.restarts);
+  published.set("attitude", r.published.attitude);
+  published.set("attitude_frozen", r.published.attitude_frozen);
+  published.set("attitude_spikes", r.published.attitude_spikes);
+  published.set("attitude_drifted", r.published.attitude_drifted);
   json.set("published", published);
   json.set("risk_updates", r.risk_updates);
   json.set("risks_unmatched", r.risks_unmatched);

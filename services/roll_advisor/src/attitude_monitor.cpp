@@ -20,7 +20,7 @@ double or_nan(double period) { return period > 0.0 ? period : kNaN; }
 }  // namespace
 
 AttitudeMonitor::AttitudeMonitor(const AttitudeMonitorSettings& settings)
-    : settings_(settings), detector_(settings.detector) {
+    : settings_(settings), detector_(settings.detector), offset_watch_(settings.offset) {
   health_.topic = dds_common::kAttitudeTopic;
   health_.age_s = kNaN;
 }
@@ -47,6 +47,11 @@ std::string AttitudeMonitor::check(const sas::dds::AttitudeV1& s, TimeNs now) {
     last_stamp_ns_ = 0;
     unchanged_since_ns_ = 0;
   }
+  if (silent) offset_watch_.reset();
+  // Every sample that passes the checks above feeds the offset watch, refused or not, so it
+  // sees a drift stop as well as start.
+  const std::string drift = offset_watch_.add(stamp, s.roll_deg());
+  if (!drift.empty()) return concat(topic, ": ", drift);
   if (last_stamp_ns_ == 0) return "";
   if (stamp <= last_stamp_ns_)
     return concat(topic, ": stamp_utc_ns ", stamp, " is not later than the last used, ",

@@ -10,7 +10,11 @@
 //   out-of-order       rt/nav/state rejections above the count before the fault with a last
 //                      rejection "out of order", or the invalid-input system alert;
 //   publisher-restart  rt/nav/state stale or its DDS deadline misses above the count before the
-//                      fault, or an active system alert naming rt/nav/state and "stale".
+//                      fault, or an active system alert naming rt/nav/state and "stale";
+//   frozen-attitude,
+//   attitude-spike,
+//   roll-drift         rt/nav/attitude rejections above the count before the fault with a last
+//                      rejection saying "frozen", "spike" or "drifting offset".
 // The first health evidence and the first matching alert are both kept; detection time is the
 // earlier. Pure: times come in with the messages.
 #pragma once
@@ -45,6 +49,7 @@ class FaultJudge {
   struct Baseline {
     unsigned long long nav_rejected = 0;
     unsigned long long nav_deadline_misses = 0;
+    unsigned long long attitude_rejected = 0;
   };
   std::vector<FaultOutcome> outcomes_;
   std::vector<Baseline> baselines_;

@@ -22,8 +22,15 @@ enum class FaultKind {
   kInvalidHeading,
   kDuplicateMessages,
   kOutOfOrderMessages,
-  kPublisherRestart
+  kPublisherRestart,
+  // The motion sensor's faults (rt/nav/attitude, when the source has attitude):
+  kFrozenAttitude,  ///< roll and pitch held at their last values
+  kAttitudeSpike,   ///< every 5th sample's roll 30 deg off
+  kRollDrift        ///< the roll drifts off at kRollDriftDegPerS of source time
 };
+
+/// The roll-drift fault's rate [deg per second of source time].
+inline constexpr double kRollDriftDegPerS = 0.2;
 
 struct Fault {
   FaultKind kind = FaultKind::kStaleRadar;
@@ -32,12 +39,15 @@ struct Fault {
   double end_s() const { return start_s + duration_s; }
 };
 
-/// "stale-radar", "invalid-heading", "duplicate", "out-of-order", "publisher-restart".
+/// "stale-radar", "invalid-heading", "duplicate", "out-of-order", "publisher-restart",
+/// "frozen-attitude", "attitude-spike", "roll-drift".
 const char* fault_name(FaultKind kind);
 /// The kind named `name`. Throws sas::InputError naming `what`, the text and the known names.
 FaultKind parse_fault_kind(const std::string& name, const std::string& what);
-/// 2 s for a publisher restart (the downtime), 1 s otherwise; a stale radar needs longer than
-/// the service's spectrum staleness limit to be seen, so give it a duration.
+/// 2 s for a publisher restart (the downtime), 10 s for a roll drift, 1 s otherwise; a stale
+/// radar needs longer than the service's spectrum staleness limit to be seen, a frozen attitude
+/// longer than its frozen limit (5 s) and a roll drift about 70 s of source time (the service
+/// compares two-minute means), so give them durations for the rig's rate.
 double default_duration_s(FaultKind kind);
 
 /// A fault from "KIND@START_S[+DURATION_S]". Throws sas::InputError naming `what` and the text.
@@ -65,6 +75,10 @@ struct ActiveFaults {
   bool duplicate = false;
   bool out_of_order = false;
   bool publisher_down = false;
+  bool frozen_attitude = false;
+  bool attitude_spike = false;
+  bool roll_drift = false;
+  double roll_drift_since_s = 0.0;  ///< the roll drift's start (rig seconds)
 };
 ActiveFaults active_faults(const std::vector<Fault>& faults, double t_s);
 

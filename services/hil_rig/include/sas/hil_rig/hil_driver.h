@@ -1,7 +1,8 @@
 // The hardware-in-the-loop rig: drives a running roll advisor over DDS from a replay source (an
 // MCAP recording, a data-logger CSV or a rendered voyage script) at real-time rates, as the ship's
 // sensors would: navigation at `nav_hz` (10-50 Hz) interpolated between the recorded samples
-// (heading the short way round), spectra, loading and commands as recorded. The source's time
+// (heading the short way round), the motion sensor's attitude at its recorded rate, spectra,
+// loading and commands as recorded. The source's time
 // runs `rate` times faster than the wall clock. Inputs are stamped with the system clock when
 // published (the service on the system clock), or, with `simulated_clock`, with the source's
 // time, which the rig then publishes on rt/sys/clock (the service on --clock dds: its staleness
@@ -62,6 +63,8 @@ struct PublishedCounts {
   int spectra_withheld = 0;  ///< stale-radar: spectra not published
   int lost_in_restart = 0;   ///< samples due while the publisher was down
   int restarts = 0;
+  int attitude = 0;  ///< rt/nav/attitude samples, at the source's own rate
+  int attitude_frozen = 0, attitude_spikes = 0, attitude_drifted = 0;  ///< of those, faulty
 };
 
 struct HilReport {

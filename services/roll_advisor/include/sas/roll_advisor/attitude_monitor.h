@@ -7,7 +7,8 @@
 // not later than the last one used, stale (older than `stale_after_s`) or too far ahead of the
 // service clock; it jumps faster than a ship can roll (`max_rate_deg_s`: a spike); or roll and
 // pitch have not changed for `frozen_after_s` (a frozen sensor: real MRU noise changes the last
-// digit every sample at sea; in a flat calm at the berth this may also trip, harmlessly).
+// digit every sample at sea; in a flat calm at the berth this may also trip, harmlessly); or
+// the mean roll drifts (roll_offset_watch.h: a sensor whose reference wanders).
 // One source is followed: the first heard, until it is silent for the detector's gap limit.
 #pragma once
 
@@ -21,6 +22,7 @@
 #include "sas/monitor/parametric_roll_detector.h"
 #include "sas/roll_advisor/clock.h"
 #include "sas/roll_advisor/outputs.h"
+#include "sas/roll_advisor/roll_offset_watch.h"
 
 namespace sas::roll_advisor {
 
@@ -29,6 +31,7 @@ struct AttitudeMonitorSettings {
   double max_future_s = 2.0;
   double max_rate_deg_s = 60.0;
   double frozen_after_s = 5.0;
+  RollOffsetWatchSettings offset;
   monitor::DetectorSettings detector;
 };
 
@@ -67,6 +70,7 @@ class AttitudeMonitor {
   TimeNs unchanged_since_ns_ = 0;
   double last_rate_deg_s_ = 0.0, last_sigma_deg_ = 0.0;    // the sensor's, NaN = not given
   std::deque<std::pair<TimeNs, double>> recent_roll_deg_;  // the last second, for the rate
+  RollOffsetWatch offset_watch_;
   MotionDetection latest_;
 };
 
