@@ -287,6 +287,8 @@ void write_durable_state(const fs::path& file, const DurableState& state) {
   if (state.loading) to_record(*state.loading, *message.mutable_loading());
   for (const Alert& alert : state.alerts) to_record(alert, *message.add_alerts());
   if (state.alert_logic) to_record(*state.alert_logic, *message.mutable_alert_logic());
+  message.set_evaluation_ids_reserved(state.evaluation_ids_reserved);
+  message.set_assessment_ids_reserved(state.assessment_ids_reserved);
   std::string bytes;
   if (!message.SerializeToString(&bytes)) {
     throw std::runtime_error("durable state: cannot serialise the state for " + file.string());
@@ -339,6 +341,8 @@ std::optional<DurableState> read_durable_state(const fs::path& file) {
     state.alerts.push_back(from_record(origin, record));
   }
   if (message.has_alert_logic()) state.alert_logic = from_record(origin, message.alert_logic());
+  state.evaluation_ids_reserved = message.evaluation_ids_reserved();
+  state.assessment_ids_reserved = message.assessment_ids_reserved();
   return state;
 }
 

@@ -126,7 +126,9 @@ void DurableStateRecorder::write_if_changed() {
     // The alert logic's hysteresis can move without an alert changing.
     const bool logic_changed = state.alert_logic.has_value() != written_logic_.has_value() ||
                                (state.alert_logic && !state.alert_logic->same_as(*written_logic_));
-    if (!inputs_changed && !alerts_changed_ && !logic_changed) return;
+    const bool ids_reserved = state.evaluation_ids_reserved != written_evaluation_ids_ ||
+                              state.assessment_ids_reserved != written_assessment_ids_;
+    if (!inputs_changed && !alerts_changed_ && !logic_changed && !ids_reserved) return;
     state.alerts = alerts_;
     alerts_changed_ = false;
   }
@@ -140,6 +142,8 @@ void DurableStateRecorder::write_if_changed() {
     written_spectrum_ns_ = stamp_or_zero(state.spectrum);
     written_loading_ns_ = stamp_or_zero(state.loading);
     written_logic_ = state.alert_logic;
+    written_evaluation_ids_ = state.evaluation_ids_reserved;
+    written_assessment_ids_ = state.assessment_ids_reserved;
   } catch (const std::exception& error) {
     std::lock_guard lock(mutex_);
     alerts_changed_ = true;  // try again next interval

@@ -316,6 +316,7 @@ void RollAdvisor::evaluation_loop(std::stop_token stop) {
     running_loading_stamp_ = inputs->loading.stamp_ns;
     current_published_ = false;
     running_assessment_id_ = next_assessment_id_++;
+    reserve_ids_locked();
     running_revision_ = 0;
     running_measured_roll_ = inputs->measured_roll;
     running_ = true;
@@ -401,6 +402,7 @@ void RollAdvisor::stamp_risk_locked(RollRisk& risk, std::chrono::steady_clock::t
   // RollRiskV1 numbers what it publishes (the current and the complete risk); V2 numbers the
   // evaluation and revises it per stage.
   if (risk.stage != RiskStage::kAlternativesPartial) risk.evaluation_id = next_evaluation_id_++;
+  reserve_ids_locked();
   risk.assessment_id = running_assessment_id_;
   risk.revision = running_revision_++;
   if (risk.from_measured_roll && running_measured_roll_) {
@@ -417,6 +419,15 @@ void RollAdvisor::stamp_risk_locked(RollRisk& risk, std::chrono::steady_clock::t
   else if (risk.loading_stamp_ns == 0)
     risk.loading_stamp_ns = running_loading_stamp_;
   if (risk.computation_time_s == 0.0) risk.computation_time_s = seconds(now - running_began_);
+}
+
+void RollAdvisor::reserve_ids_locked() {
+  // Far more numbers than the evaluations of one write interval of the durable state.
+  constexpr std::uint64_t kBlock = 1000;
+  if (next_evaluation_id_ + kBlock / 2 > evaluation_ids_reserved_)
+    evaluation_ids_reserved_ = next_evaluation_id_ + kBlock;
+  if (next_assessment_id_ + kBlock / 2 > assessment_ids_reserved_)
+    assessment_ids_reserved_ = next_assessment_id_ + kBlock;
 }
 
 void RollAdvisor::publish_current_risk(RollRisk risk) {

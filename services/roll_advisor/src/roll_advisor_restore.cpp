@@ -3,6 +3,8 @@
 // Apart from roll_advisor.cpp so the service loop stays readable.
 #include "sas/roll_advisor/roll_advisor.h"
 
+#include <algorithm>
+
 #include "sas/roll_advisor/conversions.h"
 
 namespace sas::roll_advisor {
@@ -45,6 +47,10 @@ int RollAdvisor::restore(const DurableState& state) {
       store.assume_loading(*store_.loading());
     }
     store_ = std::move(store);
+    // Numbers continue above every one issued before the restart (issue 25).
+    next_evaluation_id_ = std::max(next_evaluation_id_, state.evaluation_ids_reserved);
+    next_assessment_id_ = std::max(next_assessment_id_, state.assessment_ids_reserved);
+    reserve_ids_locked();
     if (restored > 0) trigger_locked(true, now);  // evaluates once the inputs are complete
   }
   if (alert_logic_ == nullptr) return restored;
@@ -71,6 +77,8 @@ DurableState RollAdvisor::durable_inputs() const {
     state.nav = store_.nav();
     state.spectrum = store_.spectrum();
     state.loading = store_.loading();
+    state.evaluation_ids_reserved = evaluation_ids_reserved_;
+    state.assessment_ids_reserved = assessment_ids_reserved_;
   }
   if (alert_logic_ != nullptr) {
     std::lock_guard alert_lock(alert_mutex_);

@@ -387,3 +387,56 @@ TEST(DurableStateRestore, KilledServiceComesBackWithItsAlertsAndLastInputs) {
 #endif  // SAS_HAVE_RISK
 
 }  // namespace
+
+namespace {
+
+// Issue 25 (8): evaluation_id restarted at 1 after a restart. The numbers a service issued are
+// reserved in its durable state a block ahead; a service restored from that file (written and
+// read back) numbers its first risks above every one the first service published, in V1
+// (evaluation_id) and V2 (assessment_id) alike.
+TEST(DurableStateRestore, RiskNumbersContinueAboveThoseIssuedBeforeTheRestart) {
+  const fs::path file = temp_dir("numbers") / "state.pb";
+  ManualClock clock(kTestEpoch);
+  test::FakeEvaluator evaluator;
+  std::uint64_t last_v1 = 0, last_v2 = 0;
+  {
+    test::RecordingSink sink;
+    RollAdvisor advisor(settings(), clock, evaluator, sink, sink);
+    advisor.start();
+    ASSERT_TRUE(advisor.on_wave_spectrum(test::spectrum_sample(clock.now(), 3.0)));
+    for (int i = 0; i < 3; ++i) {
+      clock.advance_s(1.0);
+      ASSERT_TRUE(advisor.on_nav(test::nav_sample(clock.now(), 40.0 * i, 12.0)));
+      ASSERT_TRUE(advisor.wait_for_completed(i + 1, 5s));
+    }
+    advisor.stop();
+    for (const RollRisk& risk : sink.copy(sink.risks)) {
+      last_v1 = std::max(last_v1, risk.evaluation_id);
+      last_v2 = std::max(last_v2, risk.assessment_id);
+    }
+    ASSERT_GE(last_v1, 3U);
+    const DurableState state = advisor.durable_inputs();
+    EXPECT_GT(state.evaluation_ids_reserved, last_v1);
+    EXPECT_GT(state.assessment_ids_reserved, last_v2);
+    write_durable_state(file, state);
+  }
+  const std::optional<DurableState> read = read_durable_state(file);
+  ASSERT_TRUE(read.has_value());
+  test::RecordingSink sink;
+  RollAdvisor advisor(settings(), clock, evaluator, sink, sink);
+  advisor.restore(*read);
+  advisor.start();
+  clock.advance_s(1.0);
+  ASSERT_TRUE(advisor.on_nav(test::nav_sample(clock.now(), 200.0, 12.0)));
+  ASSERT_TRUE(advisor.wait_for_completed(1, 5s));
+  advisor.stop();
+  const RollRisk first = sink.copy(sink.risks).front();
+  std::printf("before the restart up to %llu / %llu, after it from %llu / %llu\n",
+              static_cast<unsigned long long>(last_v1), static_cast<unsigned long long>(last_v2),
+              static_cast<unsigned long long>(first.evaluation_id),
+              static_cast<unsigned long long>(first.assessment_id));
+  EXPECT_GT(first.evaluation_id, last_v1);
+  EXPECT_GT(first.assessment_id, last_v2);
+}
+
+}  // namespace

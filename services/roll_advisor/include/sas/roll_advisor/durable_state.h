@@ -4,6 +4,7 @@
 // fsync, rename, fsync of the folder): a reader sees the old or the new state, never half.
 #pragma once
 
+#include <cstdint>
 #include <filesystem>
 #include <optional>
 #include <vector>
@@ -24,6 +25,9 @@ struct DurableState {
   std::optional<LoadingCondition> loading;
   std::vector<Alert> alerts;                   // not normal, in the order first raised
   std::optional<AlertLogicState> alert_logic;  // the alert logic exactly, when it has one
+  /// Every risk number issued (RollRiskV1's and V2's) is below these; 0 = none (older file).
+  std::uint64_t evaluation_ids_reserved = 0;
+  std::uint64_t assessment_ids_reserved = 0;
 };
 
 /// Writes `state` to `file` atomically. Throws std::runtime_error naming the file and the

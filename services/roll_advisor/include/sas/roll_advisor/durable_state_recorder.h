@@ -69,6 +69,7 @@ class DurableStateRecorder final : public AlertSink {
   bool alerts_changed_ = false;
   TimeNs written_nav_ns_ = -1, written_spectrum_ns_ = -1, written_loading_ns_ = -1;
   std::optional<AlertLogicState> written_logic_;  // the alert logic as last written
+  std::uint64_t written_evaluation_ids_ = 0, written_assessment_ids_ = 0;  // reserved, written
   std::uint64_t writes_ = 0, failures_ = 0, consecutive_failures_ = 0;
   std::mutex write_mutex_;  // one writer of the file at a time (thread and stop())
   std::jthread writer_;

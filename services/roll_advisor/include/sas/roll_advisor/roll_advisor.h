@@ -158,6 +158,10 @@ class RollAdvisor {
   std::uint64_t next_evaluation_id_ = 1;
   // RollRiskV2: the running evaluation's number, its next revision and its measured start.
   std::uint64_t next_assessment_id_ = 1, running_assessment_id_ = 0;
+  // The numbers reserved in the durable state (a restart continues above them): renewed a
+  // block ahead when half of it is used, so a crash before the next write never reissues one.
+  std::uint64_t evaluation_ids_reserved_ = 0, assessment_ids_reserved_ = 0;
+  void reserve_ids_locked();
   std::uint32_t running_revision_ = 0;
   std::optional<MeasuredRollState> running_measured_roll_;
   std::uint64_t started_ = 0, completed_ = 0, cancelled_ = 0, failed_ = 0;
