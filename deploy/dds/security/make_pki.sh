@@ -3,8 +3,7 @@
 #  - identity CA (signs the participants' identity certificates),
 #  - permissions CA (signs the governance and permissions documents, S/MIME),
 #  - one EC (prime256v1) identity certificate and key per participant: every sensor gateway
-#    (--gateway NAME, repeatable, default "sensor_gateway"), roll_advisor, bridge_display,
-#    recorder,
+#    (--gateway NAME[:ROLE[+ROLE...]], repeatable), roll_advisor, bridge_display, recorder,
 #  - governance.xml / permissions.xml and their signed forms governance.p7s / permissions.p7s.
 # Existing CA and participant keys in OUT_DIR are kept (rerun to add a gateway: the
 # permissions are rewritten and signed again); --reissue NAME makes a participant a new key and
@@ -12,8 +11,11 @@
 set -eu
 
 usage() {
-  echo "usage: $0 --out DIR [--gateway NAME]... [--reissue NAME]... [--domains MIN-MAX]" >&2
-  echo "          [--days N] [--organisation O] [--country CC]" >&2
+  echo "usage: $0 --out DIR [--gateway NAME[:ROLE[+ROLE...]]]... [--reissue NAME]..." >&2
+  echo "          [--domains MIN-MAX] [--days N] [--organisation O] [--country CC]" >&2
+  echo "  ROLE: nav (rt/nav/state), attitude (rt/nav/attitude), wave_radar" >&2
+  echo "  (rt/env/wave_spectrum), loading (rt/ship/loading) or all; nav_gateway," >&2
+  echo "  motion_sensor, wave_radar and loading_computer have theirs by name. Default: those four." >&2
   exit 2
 }
 
@@ -41,7 +43,49 @@ while [ $# -gt 0 ]; do
   esac
 done
 [ -n "$out" ] || usage
-[ -n "$gateways" ] || gateways="sensor_gateway"
+# Each gateway publishes only what its role sends (issue 25: any gateway identity could publish
+# all the inputs): NAME:ROLES, or a known name alone.
+[ -n "$gateways" ] || gateways="nav_gateway motion_sensor wave_radar loading_computer"
+gateway_specs=""
+gateway_names=""
+for spec in $gateways; do
+  name="${spec%%:*}"
+  if [ "$name" = "$spec" ]; then
+    case "$name" in
+      nav_gateway) roles=nav ;;
+      motion_sensor) roles=attitude ;;
+      wave_radar) roles=wave_radar ;;
+      loading_computer) roles=loading ;;
+      *) echo "$0: --gateway $name needs its role: $name:nav, :attitude, :wave_radar," \
+           ":loading or :all (roles joined with +)" >&2; exit 2 ;;
+    esac
+  else
+    roles="${spec#*:}"
+  fi
+  for role in $(echo "$roles" | tr '+' ' '); do
+    case "$role" in
+      nav|attitude|wave_radar|loading|all) ;;
+      *) echo "$0: --gateway $spec: unknown role \"$role\" (nav, attitude, wave_radar," \
+           "loading, all)" >&2; exit 2 ;;
+    esac
+  done
+  gateway_specs="$gateway_specs $name:$roles"
+  gateway_names="$gateway_names $name"
+done
+gateways="$gateway_names"
+
+# The topics a gateway's roles publish.
+role_topics() {  # role+role...
+  for role in $(echo "$1" | tr '+' ' '); do
+    case "$role" in
+      nav) echo rt/nav/state ;;
+      attitude) echo rt/nav/attitude ;;
+      wave_radar) echo rt/env/wave_spectrum ;;
+      loading) echo rt/ship/loading ;;
+      all) echo rt/nav/state rt/nav/attitude rt/env/wave_spectrum rt/ship/loading ;;
+    esac
+  done
+}
 for value in "$domain_min" "$domain_max" "$days"; do
   case "$value" in
     ''|*[!0-9]*) echo "$0: --domains / --days must be whole numbers, got \"$value\"" >&2; exit 2 ;;
@@ -187,7 +231,9 @@ EOF
      xsi:noNamespaceSchemaLocation="omg_shared_ca_permissions.xsd">
   <permissions>
 EOF
-  for name in $gateways; do grant_xml "$name" $inputs -; done
+  for spec in $gateway_specs; do
+    grant_xml "${spec%%:*}" $(role_topics "${spec#*:}") -
+  done
   grant_xml roll_advisor $outputs - $inputs $commands
   grant_xml bridge_display $commands - $outputs
   grant_xml recorder - $inputs $outputs $commands

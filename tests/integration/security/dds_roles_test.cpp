@@ -1,6 +1,7 @@
 // The permissions of each role made by deploy/dds/security/make_pki.sh, as Fast DDS's access
-// control enforces them on the participant's own endpoints: only the sensor gateways may
-// publish the inputs, only the service risk, polar, alerts and health, only the bridge display
+// control enforces them on the participant's own endpoints: each sensor gateway may publish its
+// own input only (the nav gateway navigation, the wave radar spectra, the loading computer the
+// loading), only the service risk, polar, alerts and health, only the bridge display
 // alert commands; the recorder may read everything and publish nothing. And credentials that
 // are missing or not from the ship's CA are refused with a clear error.
 #include <gtest/gtest.h>
@@ -69,8 +70,10 @@ struct Role {
 TEST(DdsRoles, EachRoleMayPublishAndReadOnlyItsTopics) {
   dc::DomainIdLock domain;
   const std::vector<Role> roles = {
-      {"nav_gateway", kInputs, {}},
-      {"wave_radar", kInputs, {}},
+      // Each gateway its own input (issue 25: any gateway identity could publish all three).
+      {"nav_gateway", {dc::kNavStateTopic}, {}},
+      {"wave_radar", {dc::kWaveSpectrumTopic}, {}},
+      {"loading_computer", {dc::kLoadingTopic}, {}},
       {"roll_advisor", kOutputs,
        [] {
          std::vector<std::string> topics = kInputs;

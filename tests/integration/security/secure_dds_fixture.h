@@ -46,7 +46,8 @@ inline void run_or_fail(const std::string& command) {
 /// The folders of the test PKIs (made on first use, kept in the build tree).
 struct Pkis {
   fs::path root;
-  fs::path ship;   // made by make_pki.sh: the ship's CAs, gateways nav_gateway and wave_radar
+  fs::path ship;   // made by make_pki.sh: the ship's CAs, gateways nav_gateway, wave_radar and
+                   // loading_computer
   fs::path rogue;  // made by make_pki.sh with other CAs: same participant names, other keys
   /// Permissions granting bridge_display every topic, signed by the rogue permissions CA.
   fs::path forged_permissions;
@@ -86,7 +87,7 @@ struct Pkis {
   static void make_pkis(const Pkis& pkis) {
     const std::string script = std::string(SAS_SOURCE_DIR) + "/deploy/dds/security/make_pki.sh";
     run_or_fail("sh " + script + " --out " + pkis.ship.string() +
-                " --gateway nav_gateway --gateway wave_radar");
+                " --gateway nav_gateway --gateway wave_radar --gateway loading_computer");
     run_or_fail("sh " + script + " --out " + pkis.rogue.string() + " --gateway nav_gateway");
     // The rogue grants the real bridge display's subject and its own gateway everything,
     // sealed by its own permissions CA.
