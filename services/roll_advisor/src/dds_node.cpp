@@ -3,6 +3,7 @@
 #include <spdlog/spdlog.h>
 #include <fastdds/dds/core/status/DeadlineMissedStatus.hpp>
 #include <fastdds/dds/domain/DomainParticipant.hpp>
+#include <fastdds/dds/domain/DomainParticipantListener.hpp>
 #include <fastdds/dds/publisher/DataWriter.hpp>
 #include <fastdds/dds/publisher/Publisher.hpp>
 #include <fastdds/dds/subscriber/DataReader.hpp>
@@ -13,7 +14,11 @@
 #include <fastdds/dds/topic/TypeSupport.hpp>
 
 #include <functional>
+#include <mutex>
+#include <sstream>
 #include <stdexcept>
+#include <string>
+#include <vector>
 
 #include "alertPubSubTypes.h"
 #include "alert_commandPubSubTypes.h"
@@ -23,6 +28,7 @@
 #include "parametric_roll_detectionPubSubTypes.h"
 #include "polar_lookupPubSubTypes.h"
 #include "roll_riskPubSubTypes.h"
+#include "sas/dds_common/security_events.h"
 #include "sas/dds_common/topic_qos.h"
 #include "sas/dds_common/topics.h"
 #include "sas/roll_advisor/roll_risk_v2_conversions.h"
@@ -68,9 +74,50 @@ class ForwardingListener final : public fdds::DataReaderListener {
   std::function<void()> on_deadline_;
 };
 
+// Remote participants DDS Security refused, handed to the advisor once attached (before it,
+// kept and handed on at attach).
+class SecurityListener final : public fdds::DomainParticipantListener {
+ public:
+#if HAVE_SECURITY
+  void onParticipantAuthentication(
+      fdds::DomainParticipant* /*participant*/,
+      eprosima::fastrtps::rtps::ParticipantAuthenticationInfo&& info) override {
+    if (info.status !=
+        eprosima::fastrtps::rtps::ParticipantAuthenticationInfo::UNAUTHORIZED_PARTICIPANT)
+      return;
+    std::ostringstream what;
+    what << "DDS Security refused participant " << info.guid << " (not authenticated)";
+    refused(what.str());
+  }
+#endif
+  // A refusal Fast DDS logged (sas/dds_common/security_events.h).
+  void refused(const std::string& what) {
+    std::lock_guard lock(mutex_);
+    if (advisor_ != nullptr)
+      advisor_->on_security_refusal(what);
+    else if (early_.size() < kMaxEarly)
+      early_.push_back(what);
+  }
+  void attach(RollAdvisor* advisor) {
+    std::lock_guard lock(mutex_);
+    advisor_ = advisor;
+    if (advisor_ == nullptr) return;
+    for (const std::string& what : early_) advisor_->on_security_refusal(what);
+    early_.clear();
+  }
+
+ private:
+  static constexpr std::size_t kMaxEarly = 100;  // a flood before attach() is not kept whole
+  std::mutex mutex_;
+  RollAdvisor* advisor_ = nullptr;
+  std::vector<std::string> early_;
+};
+
 }  // namespace
 
 struct DdsNode::Impl {
+  SecurityListener security_listener;
+  std::unique_ptr<dds_common::SecurityEventSubscription> security_events;  // with security
   double nav_deadline_s = 0.0;
   fdds::Publisher* publisher = nullptr;
   fdds::Subscriber* subscriber = nullptr;
@@ -141,6 +188,13 @@ DdsNode::DdsNode(const DdsNodeOptions& options) : impl_(std::make_unique<Impl>()
                      : dds_common::make_participant_from_profile(
                            options.domain_id, options.participant_profile, options.security);
   fdds::DomainParticipant& participant = *participant_;
+  // Refused peers reach health (only DDS Security calls it; no status of the mask is needed).
+  participant.set_listener(&impl_->security_listener, fdds::StatusMask::none());
+  if (options.security) {
+    impl_->security_events = dds_common::subscribe_security_events([this](const std::string& text) {
+      impl_->security_listener.refused("DDS Security: " + text);
+    });
+  }
   impl_->nav_deadline_s = options.nav_deadline_s;
   impl_->publisher = participant.create_publisher(fdds::PUBLISHER_QOS_DEFAULT);
   impl_->subscriber = participant.create_subscriber(fdds::SUBSCRIBER_QOS_DEFAULT);
@@ -192,6 +246,7 @@ DdsNode::DdsNode(const DdsNodeOptions& options) : impl_(std::make_unique<Impl>()
 }
 
 DdsNode::~DdsNode() {
+  impl_->security_events.reset();  // no Fast DDS log entry reaches this node any more
   detach();
   // The last health report (state stopping) and alert updates reach the bridge before the
   // participant goes; a reader that is gone costs at most this wait.
@@ -204,6 +259,7 @@ DdsNode::~DdsNode() {
 void DdsNode::attach(RollAdvisor& advisor) {
   if (impl_->nav_reader != nullptr) return;
   Impl& impl = *impl_;
+  impl.security_listener.attach(&advisor);
   impl.nav_listener = std::make_unique<ForwardingListener<sas::dds::NavStateV1>>(
       [&advisor](const sas::dds::NavStateV1& sample) { advisor.on_nav(sample); },
       [&advisor] { advisor.on_deadline_missed(Input::kNav); });
@@ -233,6 +289,7 @@ void DdsNode::attach(RollAdvisor& advisor) {
 
 void DdsNode::detach() {
   Impl& impl = *impl_;
+  impl.security_listener.attach(nullptr);
   for (fdds::DataReader** reader : {&impl.nav_reader, &impl.attitude_reader, &impl.spectrum_reader,
                                     &impl.loading_reader, &impl.command_reader}) {
     if (*reader != nullptr) {

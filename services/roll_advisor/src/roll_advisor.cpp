@@ -76,6 +76,8 @@ RollAdvisor::RollAdvisor(RollAdvisorSettings settings, const Clock& clock, RiskE
                    "RollAdvisor: health_period_s must be > 0 s, got ", settings_.health_period_s);
   command_health_.topic = dds_common::kAlertCommandTopic;
   command_health_.age_s = kNaN;
+  security_health_.topic = kSecurityHealthTopic;
+  security_health_.age_s = kNaN;
   if (settings_.initial_loading) {
     LoadingCondition loading = *settings_.initial_loading;
     const TimeNs now = clock_.now();
@@ -250,6 +252,14 @@ std::string RollAdvisor::command_rate_refusal_locked(const std::string& source, 
                                kAllLimit, " alert commands within 1 s");
   }
   return {};
+}
+
+void RollAdvisor::on_security_refusal(const std::string& what) {
+  const TimeNs now = clock_.now();
+  std::lock_guard lock(mutex_);
+  ++security_health_.rejected;
+  security_health_.last_rejection = what;
+  security_health_.last_rejection_ns = now;
 }
 
 void RollAdvisor::on_deadline_missed(Input input) {
@@ -546,6 +556,15 @@ HealthReport RollAdvisor::health_locked(TimeNs now) const {
                                    " rejected, last: ", attitude.last_rejection));
   }
   report.inputs.push_back(std::move(attitude));
+  if (security_health_.rejected > 0) {
+    if (security_health_.rejected > reported_security_refused_) {
+      degraded = true;
+      add_reason(sas::detail::concat(
+          security_health_.rejected - reported_security_refused_,
+          " DDS participants refused, last: ", security_health_.last_rejection));
+    }
+    report.inputs.push_back(security_health_);
+  }
 
   // The evaluator's own state: a model being built (not ready: starting, or degraded once a
   // risk was published), a rejected loading or a rebuild under way (ready: degraded).
@@ -640,6 +659,7 @@ void RollAdvisor::publish_health_now() {
     reported_stamp_ns_ = now;
     reported_rejected_[kInputCount] = command_health_.rejected;
     reported_attitude_rejected_ = attitude_.health(now).rejected;
+    reported_security_refused_ = security_health_.rejected;
     reported_deadline_misses_ = evaluation_deadline_misses_;
     busy_ = {};
     last_health_ = std::chrono::steady_clock::now();

@@ -7,6 +7,8 @@
 // it. Each participant in a domain of its own (DomainIdLock), shared memory only.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+
 #include <chrono>
 #include <string>
 #include <thread>
@@ -250,6 +252,15 @@ TEST_P(DdsSecurity, IntruderCannotPublishAHeadingReadAlertsOrAcknowledgeWhileCre
   ASSERT_EQ(recorded_commands.size(), 1U);
   EXPECT_EQ(recorded_commands.front().source(), "bridge_display");
   std::printf("intruder sent %d headings and acknowledgements, none got through\n", intruder_sent);
+  // Issue 25 (8): the refusal is in the service's health for an operator to see.
+  const HealthReport health = service.advisor.health();
+  const auto refused = std::find_if(health.inputs.begin(), health.inputs.end(),
+                                    [](const auto& i) { return i.topic == kSecurityHealthTopic; });
+  std::printf("health: %s\n", refused == health.inputs.end() ? "no refused participant"
+                                                             : refused->last_rejection.c_str());
+  ASSERT_NE(refused, health.inputs.end()) << "no refused participant in health";
+  EXPECT_GE(refused->rejected, 1U);
+  EXPECT_NE(refused->last_rejection.find("DDS Security"), std::string::npos);
 }
 
 std::string intruder_name(const ::testing::TestParamInfo<Intruder>& param) {

@@ -29,6 +29,9 @@
 
 namespace sas::roll_advisor {
 
+/// The health entry of the peers DDS Security refused.
+inline constexpr const char* kSecurityHealthTopic = "dds/security: refused participants";
+
 /// Receives the service's outputs for publication (rt/prr/risk, rt/prr/polar, rt/sys/health).
 class OutputSink {
  public:
@@ -83,6 +86,10 @@ class RollAdvisor {
   bool on_attitude(const sas::dds::AttitudeV1& sample);
   void on_alert_command(const sas::dds::AlertCommandV1& sample);
   void on_deadline_missed(Input input);
+  /// DDS Security refused a remote participant (failed authentication or permissions; `what`
+  /// says which and why): counted and named in health (entry kSecurityHealthTopic), the service
+  /// degraded for the period (issue 25: rejected peers left no trace an operator could see).
+  void on_security_refusal(const std::string& what);
   /// The evaluator became ready (its ship model was built): evaluate the current inputs.
   void on_evaluator_ready();
 
@@ -173,8 +180,10 @@ class RollAdvisor {
   std::chrono::steady_clock::time_point last_health_{};
   std::chrono::steady_clock::time_point busy_since_{};
 
-  InputHealth command_health_;  // rt/bam/alert_commands
-  AttitudeMonitor attitude_;    // rt/nav/attitude (under mutex_)
+  InputHealth command_health_;   // rt/bam/alert_commands
+  InputHealth security_health_;  // peers DDS Security refused (in health once there is one)
+  std::uint64_t reported_security_refused_ = 0;
+  AttitudeMonitor attitude_;  // rt/nav/attitude (under mutex_)
   std::uint64_t reported_attitude_rejected_ = 0;
   // Alert commands per fixed one-second window, per claimed source and in all (issue 25: 2 000
   // repeat requests gave 13 951 alert samples); beyond the limits they are refused.
