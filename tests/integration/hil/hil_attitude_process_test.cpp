@@ -15,11 +15,10 @@
 #include <fstream>
 #include <future>
 
-#include "c11_motion_fixture.h"
+#include "hil_real_service_config.h"
 #include "hil_report_json.h"
 #include "sas/dds_common/domain_id_lock.h"
 #include "sas_cli_runner.h"
-#include "service_config_text.h"
 
 namespace {
 
@@ -29,18 +28,10 @@ namespace pb = google::protobuf;
 using sas::hil_test::number;
 
 TEST(HilAttitude, TheMotionSensorsFaultsAreReportedAndTheBridgeShowsTheDetection) {
-  sas::testing::C11Motion::lc1();
-  const fs::path database = fs::path(SAS_BINARY_DIR) / "test_cache" / "c11_lc1_motion.hydro";
-  ASSERT_TRUE(fs::exists(database));
   const fs::path dir = fs::temp_directory_path() / ("hil_attitude_" + std::to_string(::getpid()));
-  fs::create_directories(dir);
-  const fs::path config = dir / "service.pbtxt";
-  std::ofstream(config) << sas::roll_advisor::test::service_config_text(
-                               {.risk = "roll_thresholds_deg: [8, 25] horizon_s: 120 "
-                                        "ensemble_size: 1 evaluation_budget_s: 5",
-                                .nav_stale_s = 10.0,
-                                .spectrum_stale_s = 400.0})
-                        << "hydro_database_path: \"" << database.string() << "\"\n";
+  // The spectrum every 180 s of the voyage: stale after 400 s.
+  const fs::path config = sas::hil_test::write_real_service_config(dir, 400.0);
+  ASSERT_FALSE(::testing::Test::HasFailure());
 
   sas::dds_common::DomainIdLock domain;
   const std::string on_domain = " --domain " + std::to_string(domain.domain_id());

@@ -14,11 +14,10 @@
 #include <filesystem>
 #include <fstream>
 
-#include "c11_motion_fixture.h"
+#include "hil_real_service_config.h"
 #include "hil_report_json.h"
 #include "sas/dds_common/domain_id_lock.h"
 #include "sas_cli_runner.h"
-#include "service_config_text.h"
 
 namespace {
 
@@ -28,25 +27,11 @@ namespace pb = google::protobuf;
 using sas::hil_test::number;
 
 TEST(HilRealService, ReportsEveryFaultOfTheRealServiceOnTheSimulatedClock) {
-  // The fixture builds (or reads from the build tree) the database the service reads.
-  sas::testing::C11Motion::lc1();
-  const fs::path database = fs::path(SAS_BINARY_DIR) / "test_cache" / "c11_lc1_motion.hydro";
-  ASSERT_TRUE(fs::exists(database));
   const fs::path dir = fs::temp_directory_path() / ("hil_real_" + std::to_string(::getpid()));
-  fs::create_directories(dir);
-
-  // One member, a 120 s horizon (over the ensemble's 60 s ramp) and no alternatives: an
-  // evaluation takes well under the 0.5 s of wall time between spectra (10 s simulated at rate
-  // 20).
-  const fs::path config = dir / "service.pbtxt";
-  std::ofstream(config) << sas::roll_advisor::test::service_config_text(
-                               {.risk = "roll_thresholds_deg: [8, 25] horizon_s: 120 "
-                                        "ensemble_size: 1 evaluation_budget_s: 5",
-                                .nav_stale_s = 10.0,
-                                .spectrum_stale_s = 60.0})
-                        << "alerts { warning_roll_deg: 8 alarm_roll_deg: 25 "
-                           "alarm_probability: 0.1 assessments_to_lower: 2 }\n"
-                        << "hydro_database_path: \"" << database.string() << "\"\n";
+  // An evaluation takes well under the 0.5 s of wall time between spectra (10 s simulated at
+  // rate 20).
+  const fs::path config = sas::hil_test::write_real_service_config(dir, 60.0);
+  ASSERT_FALSE(::testing::Test::HasFailure());
   // Northbound at 8 kn into waves from the north: the fixture's head seas and speeds.
   const fs::path voyage = dir / "voyage.pbtxt";
   std::ofstream(voyage) << "schema_version: 1\nname: \"hil_real_service\"\n"
