@@ -292,14 +292,16 @@ std::optional<EvaluationResult> RiskEngineEvaluator::evaluate_ship(const risk::A
     early.alternatives_planned = static_cast<unsigned>(alternatives.size());
     return early;
   };
+  // The stages handed on one at a time (the current one first, then each partial one with more
+  // alternatives than the one before), so they are published in their order.
+  std::mutex partial_mutex;
+  std::size_t partial_published = 0;
   const auto hand_on_current = [&] {
+    const std::lock_guard lock(partial_mutex);
     RollRisk early = early_risk();
     early.stage = RiskStage::kCurrentCondition;
     on_current(early);
   };
-  // Partial stages: one at a time, each with more alternatives than the one before.
-  std::mutex partial_mutex;
-  std::size_t partial_published = 0;
   const auto hand_on_partial = [&] {
     const std::lock_guard lock(partial_mutex);
     if (!finished(0)) return;  // the current track's risk comes first
