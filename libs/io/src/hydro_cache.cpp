@@ -124,6 +124,33 @@ std::string loading_fingerprint(const hull::Vessel& vessel, const hull::Resolved
                                   *config.pitch_radius_of_gyration, *config.yaw_radius_of_gyration);
 }
 
+// A cached database of this vessel's geometry (the file name's "-g<geometry fingerprint>"),
+// on this grid, built for another height of G or other radii; with the file it came from.
+std::optional<std::pair<strip::HydroDatabase, fs::path>> same_geometry(
+    const fs::path& directory, const fs::path& exact, const hull::Vessel& vessel,
+    const hull::ResolvedLoading& loading, const strip::HydroGrid& grid,
+    const CacheOptions& options) {
+  const std::string prefix = file_name_part(vessel.name) + "-";
+  const std::string suffix =
+      "-g" + strip::hydro_geometry_fingerprint(vessel.hull, loading) + ".hydro";
+  std::error_code error;
+  for (const fs::directory_entry& entry : fs::directory_iterator(directory, error)) {
+    const std::string name = entry.path().filename().string();
+    if (entry.path() == exact) continue;  // read (and reported) before
+    if (name.size() <= prefix.size() + suffix.size() || name.rfind(prefix, 0) != 0 ||
+        name.compare(name.size() - suffix.size(), suffix.size(), suffix) != 0)
+      continue;
+    try {
+      strip::HydroDatabase db = read_hydro_database(entry.path().string());
+      if (db.vessel == vessel.name && same_axes(db.grid, grid))
+        return std::make_pair(std::move(db), entry.path());
+    } catch (const std::exception& e) {
+      tell(options, "cache file " + entry.path().string() + " is unusable (" + e.what() + ")");
+    }
+  }
+  return std::nullopt;
+}
+
 }  // namespace
 
 fs::path default_cache_directory() {
@@ -159,7 +186,8 @@ fs::path hydro_cache_path(const fs::path& directory, const hull::Vessel& vessel,
                           const hull::ResolvedLoading& loading,
                           const hull::LoadingCondition& config) {
   return directory / (file_name_part(vessel.name) + "-" + file_name_part(loading.name) + "-" +
-                      loading_fingerprint(vessel, loading, config) + ".hydro");
+                      loading_fingerprint(vessel, loading, config) + "-g" +
+                      strip::hydro_geometry_fingerprint(vessel.hull, loading) + ".hydro");
 }
 
 strip::HydroDatabase cached_hydro_database(const hull::Vessel& vessel,
@@ -192,6 +220,15 @@ strip::HydroDatabase cached_hydro_database(const hull::Vessel& vessel,
       tell(options,
            "cache file " + result.path.string() + " is unusable (" + e.what() + "); rebuilding");
     }
+  }
+
+  // Another loading of the same geometry (issue 25: only G's height or the radii differ):
+  // its tables serve, with this loading's mass and restoring matrices.
+  if (auto same = same_geometry(directory, result.path, vessel, loading, grid, options)) {
+    strip::adapt_mass_properties(same->first, vessel, loading, config);
+    result.reused_from = same->second;
+    if (outcome != nullptr) *outcome = result;
+    return std::move(same->first);
   }
 
   const int threads = options.threads > 0

@@ -273,8 +273,10 @@ void HydroDatabase::validate() const {
   }
 }
 
-std::string hydro_fingerprint(const hull::Hull& hull, const hull::ResolvedLoading& loading,
-                              double roll_radius, double pitch_radius, double yaw_radius) {
+namespace {
+
+// FNV-1a over the hull's stations and points.
+std::uint64_t hull_hash(const hull::Hull& hull) {
   std::uint64_t h = 14695981039346656037ULL;
   for (const hull::Section& s : hull.sections()) {
     fnv(h, s.x);
@@ -285,14 +287,74 @@ std::string hydro_fingerprint(const hull::Hull& hull, const hull::ResolvedLoadin
       }
     }
   }
+  return h;
+}
+
+std::string hex(std::uint64_t h) {
+  std::ostringstream out;
+  out << std::hex << h;
+  return out.str();
+}
+
+}  // namespace
+
+std::string hydro_fingerprint(const hull::Hull& hull, const hull::ResolvedLoading& loading,
+                              double roll_radius, double pitch_radius, double yaw_radius) {
+  std::uint64_t h = hull_hash(hull);
   fnv(h, loading.mass.mass);
   for (int i = 0; i < 3; ++i) fnv(h, loading.mass.centre_of_gravity[i]);
   fnv(h, roll_radius);
   fnv(h, pitch_radius);
   fnv(h, yaw_radius);
-  std::ostringstream out;
-  out << std::hex << h;
-  return out.str();
+  return hex(h);
+}
+
+std::string hydro_geometry_fingerprint(const hull::Hull& hull,
+                                       const hull::ResolvedLoading& loading) {
+  std::uint64_t h = hull_hash(hull);
+  fnv(h, loading.mass.mass);
+  fnv(h, loading.mass.centre_of_gravity.x());
+  fnv(h, loading.mass.centre_of_gravity.y());
+  // G's height moves the free-trim equilibria a little (the horizontal lever of G is
+  // x cos(trim) + z sin(trim)): the upright plane, to the millimetre and 1e-5 rad, is part of
+  // the key, so a loading whose planes moved is rebuilt.
+  fnv(h, std::round(loading.upright.plane.draught_at_midship() * 1e3));
+  fnv(h, std::round(loading.upright.plane.trim * 1e5));
+  return hex(h);
+}
+
+namespace {
+
+// The mass and restoring matrices of `loading` (upright, about O): all a database holds that
+// depends on the height of G and the radii of gyration.
+void set_mass_properties(HydroDatabase& db, const hull::Vessel& vessel,
+                         const hull::ResolvedLoading& loading,
+                         const hull::LoadingCondition& config) {
+  SAS_THROW_UNLESS(config.roll_radius_of_gyration && config.pitch_radius_of_gyration &&
+                       config.yaw_radius_of_gyration,
+                   "hydro database: loading condition ", config.name,
+                   " needs roll, pitch and yaw radii of gyration");
+  const double draught = loading.upright.plane.draught_at_midship();
+  const Eigen::Vector3d radii(*config.roll_radius_of_gyration, *config.pitch_radius_of_gyration,
+                              *config.yaw_radius_of_gyration);
+  db.mass = rigid_body_mass_matrix(rigid_body_mass(loading.mass, draught, radii));
+  const hull::Hydrostatics hs = hull::compute_hydrostatics(
+      vessel.hull, vessel.water, loading.upright.plane,
+      {vessel.particulars.lpp, vessel.particulars.beam}, loading.mass.centre_of_gravity.z());
+  db.restoring = restoring_matrix(hs, vessel.water);
+  db.fingerprint =
+      hydro_fingerprint(vessel.hull, loading, *config.roll_radius_of_gyration,
+                        *config.pitch_radius_of_gyration, *config.yaw_radius_of_gyration);
+}
+
+}  // namespace
+
+void adapt_mass_properties(HydroDatabase& db, const hull::Vessel& vessel,
+                           const hull::ResolvedLoading& loading,
+                           const hull::LoadingCondition& config) {
+  set_mass_properties(db, vessel, loading, config);
+  db.loading = config.name;
+  db.validate();
 }
 
 HydroDatabase build_hydro_database(const hull::Vessel& vessel, const hull::ResolvedLoading& loading,
@@ -411,13 +473,7 @@ HydroDatabase build_hydro_database(const hull::Vessel& vessel, const hull::Resol
   done += n_heel * n_heading;
   report(0);
   db.includes_diffraction = true;
-  const Eigen::Vector3d radii(*config.roll_radius_of_gyration, *config.pitch_radius_of_gyration,
-                              *config.yaw_radius_of_gyration);
-  db.mass = rigid_body_mass_matrix(rigid_body_mass(loading.mass, draught, radii));
-  const hull::Hydrostatics hs = hull::compute_hydrostatics(
-      hull, water, loading.upright.plane, {vessel.particulars.lpp, vessel.particulars.beam},
-      loading.mass.centre_of_gravity.z());
-  db.restoring = restoring_matrix(hs, water);
+  set_mass_properties(db, vessel, loading, config);
   db.validate();
   return db;
 }

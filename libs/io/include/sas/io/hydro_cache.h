@@ -4,9 +4,13 @@
 //
 // WHERE IT LIVES: $SAS_CACHE_DIR if set, else $XDG_CACHE_HOME/shipatsea, else
 // $HOME/.cache/shipatsea (created if missing). One file per vessel and loading,
-//   <cache dir>/<vessel>-<loading>-<fingerprint>.hydro
+//   <cache dir>/<vessel>-<loading>-<fingerprint>-g<geometry fingerprint>.hydro
 // with the fingerprint of strip::hydro_fingerprint (hull geometry and the loading's mass
-// properties): a changed hull or loading gets a new file name, so it is rebuilt automatically.
+// properties): a changed hull or loading gets a new file name, so it is rebuilt automatically;
+// unless a file of the same geometry (strip::hydro_geometry_fingerprint: hull, displacement, x
+// and y of G) is there: a loading that differs only in G's height or its radii of gyration
+// (a new GM or KG from the loading computer) takes that file's tables with its own mass and
+// restoring matrices (strip::adapt_mass_properties), in the time of a read, not a build.
 // A cached file that cannot be read (corrupt, old schema, another vessel) or that was built on
 // another grid is reported through CacheOptions::notice and rebuilt, never fatal. Files are
 // written atomically (a temporary file in the same directory, then a rename), so concurrent
@@ -47,8 +51,11 @@ struct CacheOptions {
 struct CacheOutcome {
   std::filesystem::path path;  ///< the cache file used (read or written)
   bool built = false;          ///< the database was built (no usable cached file)
-  bool written = false;        ///< the built database was stored (false: a notice said why)
-  double build_time_s = 0.0;   ///< [s], 0 when read from the cache
+  /// Not empty: the tables came from this cache file of another loading of the same geometry
+  /// (only G's height or the radii differ), with this loading's mass and restoring matrices.
+  std::filesystem::path reused_from;
+  bool written = false;       ///< the built database was stored (false: a notice said why)
+  double build_time_s = 0.0;  ///< [s], 0 when read from the cache
 };
 
 /// $SAS_CACHE_DIR, else $XDG_CACHE_HOME/shipatsea, else $HOME/.cache/shipatsea (empty variables
@@ -60,7 +67,8 @@ std::filesystem::path default_cache_directory();
 /// close-fit with 20 panels per wetted arc.
 strip::HydroGrid simulator_hydro_grid(const hull::Vessel& vessel);
 
-/// <directory>/<vessel>-<loading>-<fingerprint>.hydro (characters other than letters, digits,
+/// <directory>/<vessel>-<loading>-<fingerprint>-g<geometry fingerprint>.hydro (characters other
+/// than letters, digits,
 /// '.', '_' and '-' in the names become '_'). Throws sas::InputError on a loading without roll,
 /// pitch and yaw radii of gyration (the fingerprint needs them).
 std::filesystem::path hydro_cache_path(const std::filesystem::path& directory,

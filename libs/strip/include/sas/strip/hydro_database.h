@@ -138,6 +138,23 @@ Vector6cd mirrored(const Vector6cd& force);
 std::string hydro_fingerprint(const hull::Hull& hull, const hull::ResolvedLoading& loading,
                               double roll_radius, double pitch_radius, double yaw_radius);
 
+/// The fingerprint of what the coefficient and force tables depend on: the hull, the
+/// displacement, the centre of gravity's x and y and the upright plane (draught to 1 mm, trim
+/// to 1e-5 rad), which fix the equilibrium planes; not the height of G nor the radii of
+/// gyration, which enter the mass and restoring matrices and, through the free trim, move the
+/// planes by less than that rounding (issue 25: every GM or KG of a loading rebuilt the whole
+/// database).
+std::string hydro_geometry_fingerprint(const hull::Hull& hull,
+                                       const hull::ResolvedLoading& loading);
+
+/// `db`, built for the same geometry (hydro_geometry_fingerprint) with another height of G or
+/// other radii of gyration, made the database of `loading` / `config`: its mass and restoring
+/// matrices, loading name and fingerprint are replaced, its tables kept. Throws sas::InputError
+/// when `config` lacks radii of gyration.
+void adapt_mass_properties(HydroDatabase& db, const hull::Vessel& vessel,
+                           const hull::ResolvedLoading& loading,
+                           const hull::LoadingCondition& config);
+
 /// Builds the database. `threads` >= 1 share the sectional solves and the exciting forces;
 /// `progress` gets (steps done, steps in all), from the calling thread only.
 /// Throws sas::InputError on a bad grid (heels not increasing from 0, or 90 deg or more) or a
