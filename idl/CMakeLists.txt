@@ -5,6 +5,7 @@
 add_library(sas_proto ${CMAKE_CURRENT_SOURCE_DIR}/vessel_config.proto
                       ${CMAKE_CURRENT_SOURCE_DIR}/hydro_database.proto
                       ${CMAKE_CURRENT_SOURCE_DIR}/polar_database.proto
+                      ${CMAKE_CURRENT_SOURCE_DIR}/polar_campaign.proto
                       ${CMAKE_CURRENT_SOURCE_DIR}/service_config.proto
                       ${CMAKE_CURRENT_SOURCE_DIR}/service_state.proto)
 add_library(sas::proto ALIAS sas_proto)

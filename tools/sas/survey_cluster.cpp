@@ -170,16 +170,18 @@ CLI::App* add_cluster_options(CLI::App& survey, ClusterOptions& o) {
   return merge;
 }
 
-void write_manifest(const SurveyOptions& survey_options, const ClusterOptions& o) {
+std::size_t write_survey_manifest(const SurveyOptions& survey_options,
+                                  const std::vector<std::string>& survey_flags, int chunks_wanted,
+                                  const std::string& manifest_path) {
   using namespace survey_cluster;
-  SAS_THROW_UNLESS(o.chunks >= 1, "survey: --write-manifest needs --chunks N (N >= 1)");
+  SAS_THROW_UNLESS(chunks_wanted >= 1, "survey: --write-manifest needs --chunks N (N >= 1)");
   SAS_THROW_UNLESS(!survey_options.out.empty(), "survey: --out DIR is required");
   const survey::SurveySpec spec = survey_spec(survey_options);
   // The vessel and database are loaded here so that a bad one fails now, not on every node.
   survey::check_survey(load_survey_inputs(survey_options)->context, spec, "survey");
-  const std::size_t chunks = std::min<std::size_t>(static_cast<std::size_t>(o.chunks),
+  const std::size_t chunks = std::min<std::size_t>(static_cast<std::size_t>(chunks_wanted),
                                                    std::max<std::size_t>(spec.run_count(), 1));
-  const std::vector<std::string> arguments = manifest_arguments(survey_arguments());
+  const std::vector<std::string> arguments = manifest_arguments(survey_flags);
   std::string list = "[";
   for (std::size_t i = 0; i < arguments.size(); ++i) {
     // JSON string: the flags hold no control characters; quotes and backslashes are escaped.
@@ -200,13 +202,23 @@ void write_manifest(const SurveyOptions& survey_options, const ClusterOptions& o
   // JsonObject has no list of strings: the list is spliced in before the closing brace.
   std::string text = json.to_string();
   text.insert(text.rfind('}'), ",\"arguments\":" + list);
-  const fs::path path = o.write_manifest;
+  const fs::path path = manifest_path;
   {
     std::ofstream file(path);
     SAS_THROW_UNLESS(file.good(), "survey: cannot write --write-manifest ", path.string());
     file << text << '\n';
     SAS_THROW_UNLESS(file.good(), "survey: writing ", path.string(), " failed");
   }
+  return chunks;
+}
+
+void write_manifest(const SurveyOptions& survey_options, const ClusterOptions& o) {
+  const std::size_t chunks =
+      write_survey_manifest(survey_options, survey_arguments(), o.chunks, o.write_manifest);
+  const survey::SurveySpec spec = survey_spec(survey_options);
+  const std::filesystem::path out =
+      std::filesystem::absolute(survey_options.out).lexically_normal();
+  const std::filesystem::path& path = o.write_manifest;
   if (survey_options.json) {
     io::JsonObject summary;
     summary.set("manifest", path.string())
@@ -277,13 +289,13 @@ void run_chunk(const SurveyOptions& command_options, const ClusterOptions& o) {
   }
 }
 
-void merge_chunks(const ClusterOptions& o) {
+MergedSurvey merged_survey(const std::string& manifest_file) {
   using namespace survey_cluster;
-  const fs::path manifest_path = o.merge_manifest;
+  const fs::path manifest_path = manifest_file;
   const Manifest m = read_manifest(manifest_path);
-  const SurveyOptions options = manifest_survey_options(m, manifest_path);
-  const survey::SurveySpec spec = survey_spec(options);
-  std::vector<ReportRow> rows;
+  MergedSurvey merged{manifest_survey_options(m, manifest_path), {}, {}, m.out.string(), m.chunks};
+  const survey::SurveySpec& spec = merged.spec = survey_spec(merged.options);
+  std::vector<ReportRow>& rows = merged.rows;
   std::string missing;
   for (std::size_t chunk = 0; chunk < m.chunks; ++chunk) {
     const fs::path path = chunk_path(m.out, chunk);
@@ -304,6 +316,26 @@ void merge_chunks(const ClusterOptions& o) {
              rows.end());
   SAS_THROW_UNLESS(rows.size() == spec.run_count(), "survey merge: the chunks hold ", rows.size(),
                    " of the ", spec.run_count(), " runs");
+  return merged;
+}
+
+std::vector<bool> finished_chunks(const std::string& manifest_file) {
+  using namespace survey_cluster;
+  const Manifest m = read_manifest(manifest_file);
+  std::vector<bool> done;
+  for (std::size_t chunk = 0; chunk < m.chunks; ++chunk)
+    done.push_back(fs::exists(chunk_path(m.out, chunk)));
+  return done;
+}
+
+void merge_chunks(const ClusterOptions& o) {
+  using namespace survey_cluster;
+  const fs::path manifest_path = o.merge_manifest;
+  const Manifest m = read_manifest(manifest_path);
+  const MergedSurvey merged = merged_survey(o.merge_manifest);
+  const SurveyOptions& options = merged.options;
+  const survey::SurveySpec& spec = merged.spec;
+  const std::vector<ReportRow>& rows = merged.rows;
 
   const fs::path out = o.merge_out.empty() ? m.out : fs::path(o.merge_out);
   std::error_code ec;

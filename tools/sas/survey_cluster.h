@@ -21,6 +21,7 @@
 #include <string>
 
 #include "survey_options.h"
+#include "survey_report.h"
 
 namespace sas::cli {
 
@@ -46,5 +47,26 @@ void run_chunk(const SurveyOptions& survey_options, const ClusterOptions& option
 
 /// Merges every chunk of a manifest into report.csv and polar.pb.
 void merge_chunks(const ClusterOptions& options);
+
+/// Writes the manifest of the survey `survey_options` describe, whose flags (after "survey") are
+/// `survey_flags`, split into `chunks` (>= 1; at most one per run) chunks. Returns the chunk
+/// count. Throws sas::InputError as the survey would (checked against the vessel and database).
+std::size_t write_survey_manifest(const SurveyOptions& survey_options,
+                                  const std::vector<std::string>& survey_flags, int chunks,
+                                  const std::string& manifest_path);
+
+/// Every run of a manifest's finished chunks, checked, in index order.
+struct MergedSurvey {
+  SurveyOptions options;
+  survey::SurveySpec spec;
+  std::vector<ReportRow> rows;
+  std::string out;
+  std::size_t chunks = 0;
+};
+/// Throws sas::InputError naming the chunks not finished and a chunk of another survey.
+MergedSurvey merged_survey(const std::string& manifest_path);
+
+/// Whether each chunk of a manifest is finished (its chunk_<i>.csv exists).
+std::vector<bool> finished_chunks(const std::string& manifest_path);
 
 }  // namespace sas::cli

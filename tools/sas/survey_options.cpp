@@ -65,6 +65,8 @@ void add_survey_options(CLI::App& c, SurveyOptions& o) {
   c.add_option("--initial-roll", o.initial_roll_deg, "initial roll [deg] (default 2)");
   c.add_option("--threshold", o.threshold_deg,
                "roll for time_to_first_exceedance_s [deg] (default 25)");
+  c.add_option("--retry-diverged", o.retry_diverged,
+               "run a diverged run again at a quarter of the step, up to N times (default 0)");
   c.add_option("--roll-damping", o.roll_damping, "viscous roll damping: ikeda or none")
       ->check(CLI::IsMember({"ikeda", "none"}));
   c.add_option("--damping-amplitude", o.damping_amplitude_deg,
@@ -154,6 +156,7 @@ survey::SurveySpec survey_spec(const SurveyOptions& o) {
   s.integration.output_interval = o.output_interval_s;
   s.integration.initial_roll = deg_to_rad(o.initial_roll_deg);
   s.integration.threshold = deg_to_rad(o.threshold_deg);
+  s.integration.diverged_retries = o.retry_diverged;
   spec.validate("survey");
   if (!o.damping_table.empty()) {
     SAS_THROW_UNLESS(o.iterate_damping,

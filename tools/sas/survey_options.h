@@ -30,6 +30,7 @@ struct SurveyOptions {
   double output_interval_s = 0.5;
   double initial_roll_deg = 2.0;
   double threshold_deg = 25.0;
+  int retry_diverged = 0;
   std::string roll_damping = "ikeda";
   double damping_amplitude_deg = 10.0;
   std::string damping_form = "linear-quadratic";

@@ -4,6 +4,7 @@
 #include <limits>
 
 #include "sas/core/units.h"
+#include "sas/survey/cell_statistics.h"
 #include "sas/survey/run_enumeration.h"
 
 namespace sas::cli {
@@ -50,7 +51,8 @@ std::string damping_description(const survey::DampingSettings& d) {
 io::PolarDatabase survey_polar_database(const survey::CaseContext& context,
                                         const survey::SurveySpec& spec,
                                         const std::vector<ReportRow>& rows,
-                                        const PolarProvenanceInput& provenance) {
+                                        const PolarProvenanceInput& provenance,
+                                        std::vector<double> exceedance_thresholds_deg) {
   using namespace survey_polar;
   const hull::Vessel& vessel = *context.vessel;
   const hull::ResolvedLoading& loading = *context.loading;
@@ -81,6 +83,9 @@ io::PolarDatabase survey_polar_database(const survey::CaseContext& context,
     if (row.index < by_index.size()) by_index[row.index] = &row;
 
   const double nan = std::numeric_limits<double>::quiet_NaN();
+  const double run_threshold_deg = rad_to_deg(spec.settings.integration.threshold);
+  if (exceedance_thresholds_deg.empty()) exceedance_thresholds_deg = {run_threshold_deg};
+  const std::size_t thresholds = exceedance_thresholds_deg.size();
   const std::vector<survey::SurveySeaState> sea = survey::sea_states(spec);
   for (std::size_t s = 0; s < states; ++s) {
     io::Polar polar;
@@ -91,25 +96,52 @@ io::PolarDatabase survey_polar_database(const survey::CaseContext& context,
     polar.mean_max_roll_deg.assign(cells, nan);
     polar.significant_roll_deg.assign(cells, nan);
     polar.capsized.assign(cells, false);
+    polar.p95_max_roll_deg.assign(cells, nan);
+    polar.exceedance_threshold_deg = exceedance_thresholds_deg;
+    polar.exceedance_probability.assign(thresholds * cells, nan);
+    polar.first_exceedance_s.assign(cells, nan);
+    polar.first_exceedance_threshold_deg = run_threshold_deg;
+    std::vector<double> maxima;
+    std::vector<std::optional<double>> first;
+    polar.realisations_finished.assign(cells, 0);
+    // A capsized realisation counts at the angle of vanishing stability: the integration stops
+    // at the first step beyond it, and what that step overshoots is not a roll angle.
+    const double capsize_deg = rad_to_deg(context.capsize_roll);
     for (std::size_t cell = 0; cell < cells; ++cell) {
-      // Every realisation of the cell: the worst decides; a missing or diverged one is unknown.
+      // The realisations that finished (a diverged one is left out and counted); a missing row
+      // leaves the cell unknown.
       const ReportRow* worst = nullptr;
-      double sum = 0.0;
+      double worst_value = 0.0;
       bool complete = true;
+      maxima.clear();
+      first.clear();
       for (std::size_t r = 0; r < realisations; ++r) {
         const ReportRow* row = by_index[(s * cells + cell) * realisations + r];
-        if (!row || row->terminal_state == "diverged" || !std::isfinite(row->max_roll_deg)) {
+        if (!row) {
           complete = false;
           break;
         }
-        sum += row->max_roll_deg;
-        if (!worst || row->max_roll_deg > worst->max_roll_deg) worst = row;
-        if (row->terminal_state == "capsized") polar.capsized[cell] = true;
+        if (row->terminal_state == "diverged" || !std::isfinite(row->max_roll_deg)) continue;
+        const bool capsized = row->terminal_state == "capsized";
+        maxima.push_back(capsized ? capsize_deg : row->max_roll_deg);
+        first.push_back(row->first_exceedance_s);
+        if (!worst || maxima.back() > worst_value) {
+          worst = row;
+          worst_value = maxima.back();
+        }
+        if (capsized) polar.capsized[cell] = true;
       }
       if (!complete || !worst) continue;
-      polar.max_roll_deg[cell] = worst->max_roll_deg;
-      polar.mean_max_roll_deg[cell] = sum / static_cast<double>(realisations);
+      const survey::CellStatistics stats =
+          survey::cell_statistics(maxima, first, exceedance_thresholds_deg);
+      polar.realisations_finished[cell] = static_cast<std::uint32_t>(maxima.size());
+      polar.max_roll_deg[cell] = stats.max_deg;
+      polar.mean_max_roll_deg[cell] = stats.mean_deg;
       polar.significant_roll_deg[cell] = worst->significant_roll_deg;
+      polar.p95_max_roll_deg[cell] = stats.p95_deg;
+      for (std::size_t k = 0; k < thresholds; ++k)
+        polar.exceedance_probability[k * cells + cell] = stats.exceedance_probability[k];
+      polar.first_exceedance_s[cell] = stats.first_exceedance_s.value_or(nan);
     }
     db.polars.push_back(std::move(polar));
   }

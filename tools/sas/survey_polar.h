@@ -18,11 +18,16 @@ struct PolarProvenanceInput {
   std::string hydro_fingerprint;
 };
 
-/// `spec`'s axes must be strictly increasing (the survey command sorts them). A cell with no
-/// row, or whose worst realisation diverged, is NaN.
+/// `spec`'s axes must be strictly increasing (the survey command sorts them). A cell with a
+/// missing row, or whose every realisation diverged, is NaN; a diverged realisation is left out
+/// of the others' statistics (realisations_finished counts them) and a capsized one counts at
+/// the angle of vanishing stability. Each cell also keeps the statistics of
+/// sas/survey/cell_statistics.h: P(max roll > each of `exceedance_thresholds_deg`, increasing;
+/// empty: the run threshold) and the earliest first exceedance of the run threshold.
 io::PolarDatabase survey_polar_database(const survey::CaseContext& context,
                                         const survey::SurveySpec& spec,
                                         const std::vector<ReportRow>& rows,
-                                        const PolarProvenanceInput& provenance);
+                                        const PolarProvenanceInput& provenance,
+                                        std::vector<double> exceedance_thresholds_deg = {});
 
 }  // namespace sas::cli

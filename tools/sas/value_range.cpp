@@ -22,6 +22,16 @@ double parse_number(const std::string& part, const std::string& option, const st
 
 std::vector<double> parse_range(const std::string& text, const std::string& option) {
   using namespace value_range;
+  // A list: each item a range or a value.
+  if (text.find(',') != std::string::npos) {
+    std::vector<double> values;
+    std::stringstream items(text);
+    for (std::string item; std::getline(items, item, ',');) {
+      SAS_THROW_UNLESS(!item.empty(), option, ": '", text, "' has an empty item");
+      for (double v : parse_range(item, option)) values.push_back(v);
+    }
+    return values;
+  }
   std::vector<std::string> parts;
   std::stringstream in(text);
   for (std::string part; std::getline(in, part, ':');) parts.push_back(part);

@@ -305,6 +305,20 @@ Figure polar_figure(const Polar& polar, const PolarPlotOptions& options, PolarPl
   add_cells(polar, options, layout, scale_max, shapes);
   add_grid(layout, shapes);
   if (options.contour) add_contour(polar, options, layout, shapes);
+  // Markers: a diamond outlined in black over white, and its label beside it.
+  for (const PolarPlotOptions::Marker& marker : options.markers) {
+    const Point at = layout.at(marker.heading_deg, marker.speed_kn);
+    Path diamond;
+    diamond.closed = true;
+    diamond.pieces = {
+        {{at.x, at.y - 8.0}, {at.x + 8.0, at.y}, {at.x, at.y + 8.0}, {at.x - 8.0, at.y}}};
+    Style style = stroked(kFrame, 2.0);
+    style.fill = kWhite;
+    shapes.push_back(make("marker", style, diamond, marker.label));
+    shapes.push_back(
+        make("marker-label", {},
+             text(at.x + 11.0, at.y + 4.0, marker.label, 12.0, Anchor::start, true, kInk, true)));
+  }
   add_colour_bar(polar, options, scale_max, bar_x, layout.centre.y - 0.8 * kRadiusPx,
                  1.6 * kRadiusPx, shapes);
   // The legend under the plot, wrapped here so both renderers break the lines alike.

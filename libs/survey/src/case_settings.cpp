@@ -36,6 +36,8 @@ void IntegrationSettings::validate(const std::string& context) const {
                    context, ": --initial-roll must be within (-90, 90) deg, got ",
                    rad_to_deg(initial_roll));
   require_positive(rad_to_deg(threshold), context, "--threshold", "deg");
+  SAS_THROW_UNLESS(diverged_retries >= 0 && diverged_retries <= 4, context,
+                   ": --retry-diverged must be within 0..4, got ", diverged_retries);
 }
 
 }  // namespace sas::survey

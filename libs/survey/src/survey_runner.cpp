@@ -71,8 +71,19 @@ RunRecord run_one(const CaseContext& context, const SurveySpec& spec, const RunC
   const PressureModelCache::Model shared =
       pressure.get({run.sea_state, run.heading_index, run.realisation},
                    [&] { return case_pressure_model(context, components, spec.settings); });
-  const CaseOutcome outcome =
+  CaseOutcome outcome =
       simulate_case(context, components, heading, speed, spec.settings, simulation, shared);
+  // A diverged run again at a quarter of the step (the same waves and seed: deterministic).
+  CaseSettings finer = spec.settings;
+  for (int retry = 0; retry < spec.settings.integration.diverged_retries &&
+                      outcome.run.terminal == motion::TerminalState::kDiverged;
+       ++retry) {
+    finer.integration.time_step /= 4.0;
+    motion::SimulationOptions options = simulation;
+    options.time_step = finer.integration.time_step;
+    options.validate();
+    outcome = simulate_case(context, components, heading, speed, finer, options, shared);
+  }
   const motion::RollSummary& summary = outcome.run.summary;
   record.max_roll_deg = rad_to_deg(summary.max_roll);
   record.significant_roll_deg = rad_to_deg(summary.significant_roll);

@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <tuple>
 
+#include "sas/core/check.h"
 #include "sas/core/constants.h"
 #include "sas/core/conventions.h"
 #include "sas/core/units.h"
@@ -63,7 +64,7 @@ AxisPosition locate(const std::vector<double>& axis, double x, double single_val
   return out;
 }
 
-double interpolate_polar(const io::Polar& polar, const std::vector<double>& values, double mu_deg,
+double interpolate_polar(const io::Polar& polar, std::span<const double> values, double mu_deg,
                          double speed_kn) {
   if (values.size() != polar.heading_deg.size() * polar.speed_kn.size()) return kNaN;
   double mu = std::fmod(mu_deg, 360.0);
@@ -173,8 +174,25 @@ SeaStateBlend blend_sea_state(const io::PolarDatabase& db, const PolarSeaQuery& 
   return out;
 }
 
-PolarValue blended_value(const SeaStateBlend& blend, double mu_deg, double speed_kn) {
-  PolarValue out{blend.polars.empty() ? kNaN : 0.0, blend.polars.empty() ? kNaN : 0.0};
+namespace {
+
+// The polar's P(max roll > threshold_deg) per cell; empty when it does not keep that threshold.
+std::span<const double> exceedance_of(const io::Polar& polar, double threshold_deg) {
+  const std::size_t cells = polar.heading_deg.size() * polar.speed_kn.size();
+  for (std::size_t k = 0; k < polar.exceedance_threshold_deg.size(); ++k) {
+    if (std::abs(polar.exceedance_threshold_deg[k] - threshold_deg) <= 1e-6 &&
+        polar.exceedance_probability.size() >= (k + 1) * cells)
+      return std::span<const double>(polar.exceedance_probability).subspan(k * cells, cells);
+  }
+  return {};
+}
+
+}  // namespace
+
+PolarValue blended_value(const SeaStateBlend& blend, double mu_deg, double speed_kn,
+                         double threshold_deg) {
+  const double start = blend.polars.empty() ? kNaN : 0.0;
+  PolarValue out{start, start, start};
   for (std::size_t i = 0; i < blend.polars.size(); ++i) {
     const io::Polar& polar = *blend.polars[i];
     const std::vector<double>& mean =
@@ -182,18 +200,34 @@ PolarValue blended_value(const SeaStateBlend& blend, double mu_deg, double speed
     out.mean_max_roll_deg += blend.weights[i] * interpolate_polar(polar, mean, mu_deg, speed_kn);
     out.worst_max_roll_deg +=
         blend.weights[i] * interpolate_polar(polar, polar.max_roll_deg, mu_deg, speed_kn);
+    const std::span<const double> exceedance = exceedance_of(polar, threshold_deg);
+    out.exceedance_probability +=
+        exceedance.empty()
+            ? kNaN
+            : blend.weights[i] * interpolate_polar(polar, exceedance, mu_deg, speed_kn);
   }
   return out;
 }
 
 std::string PolarCatalogue::load(const std::filesystem::path& path, const std::string& vessel) {
-  io::PolarDatabase database;
+  std::vector<io::PolarDatabase> databases;
   try {
-    database = io::read_polar_database(path.string());
+    databases = io::read_polar_databases(path.string());
   } catch (const std::exception& error) {
     return std::string("polar database rejected: ") + error.what();
   }
-  return add(std::move(database), path.filename().string(), vessel);
+  const std::string file = path.filename().string();
+  if (databases.size() == 1) return add(std::move(databases.front()), file, vessel);
+  // A campaign file: every loading or none, so that a half-loaded campaign never serves.
+  const std::size_t before = entries_.size();
+  for (io::PolarDatabase& database : databases) {
+    const std::string name = file + " (" + database.loading + ")";
+    if (std::string refusal = add(std::move(database), name, vessel); !refusal.empty()) {
+      entries_.resize(before);
+      return refusal;
+    }
+  }
+  return "";
 }
 
 std::string PolarCatalogue::add(io::PolarDatabase database, const std::string& name,
@@ -207,6 +241,8 @@ std::string PolarCatalogue::add(io::PolarDatabase database, const std::string& n
   if (database.vessel != vessel) {
     return where + "vessel is '" + database.vessel + "', the service's vessel is '" + vessel + "'";
   }
+  if (const std::string refusal = io::polar_database_refusal(database, vessel); !refusal.empty())
+    return where + refusal;
   if (!(database.gm_m > 0.0)) return where + "gm_m must be > 0 m, got " + number(database.gm_m);
   for (std::size_t p = 0; p < database.polars.size(); ++p) {
     const io::Polar& polar = database.polars[p];
@@ -247,27 +283,86 @@ const PolarCatalogue::Entry* PolarCatalogue::select(const std::string& loading_n
   return best;
 }
 
-PolarLookup make_polar_lookup(const PolarCatalogue::Entry& entry, const PolarSeaQuery& sea,
-                              const std::vector<LiveTrack>& live, const PolarSettings& settings,
-                              std::string* reason) {
-  const io::PolarDatabase& db = entry.database;
-  const SeaStateBlend blend = blend_sea_state(db, sea, settings.single_value_tolerance);
-  if (reason != nullptr) *reason = blend.reason;
+PolarCatalogue::LoadingBlend PolarCatalogue::blend_loading(const std::string& loading_name,
+                                                           double gm_m) const {
+  LoadingBlend out;
+  for (const Entry& entry : entries_) {
+    if (!loading_name.empty() && entry.database.loading == loading_name) {
+      out.entries = {select(loading_name, gm_m)};  // the nearest GM among that name's
+      out.weights = {1.0};
+      return out;
+    }
+  }
+  // The nearest GM at or below and the nearest above.
+  const Entry* lower = nullptr;
+  const Entry* upper = nullptr;
+  if (!std::isnan(gm_m)) {
+    for (const Entry& entry : entries_) {
+      const double gm = entry.database.gm_m;
+      if (gm <= gm_m && (lower == nullptr || gm > lower->database.gm_m)) lower = &entry;
+      if (gm > gm_m && (upper == nullptr || gm < upper->database.gm_m)) upper = &entry;
+    }
+  }
+  if (lower != nullptr && upper != nullptr) {
+    const double f = (gm_m - lower->database.gm_m) / (upper->database.gm_m - lower->database.gm_m);
+    out.entries = {lower, upper};
+    out.weights = {1.0 - f, f};
+    return out;
+  }
+  if (const Entry* nearest = select(loading_name, gm_m); nearest != nullptr) {
+    out.entries = {nearest};
+    out.weights = {1.0};
+    double low = nearest->database.gm_m, high = low;
+    for (const Entry& entry : entries_) {
+      low = std::min(low, entry.database.gm_m);
+      high = std::max(high, entry.database.gm_m);
+    }
+    out.reason = "loading '" + loading_name + "' GM " + number(gm_m) +
+                 " m is not between two databases' GM (" + number(low) + ".." + number(high) +
+                 " m): not interpolated in GM, the nearest loading '" + nearest->database.loading +
+                 "' (GM " + number(nearest->database.gm_m) + " m) is shown";
+  }
+  return out;
+}
+
+PolarLookup make_polar_lookup(const PolarCatalogue::LoadingBlend& loadings,
+                              const std::string& loading_name, double gm_m,
+                              const PolarSeaQuery& sea, const std::vector<LiveTrack>& live,
+                              const PolarSettings& settings, std::string* reason) {
+  SAS_DEMAND(!loadings.entries.empty() && loadings.entries.size() == loadings.weights.size());
+  const io::PolarDatabase& first = loadings.entries.front()->database;
+  std::vector<SeaStateBlend> blends;
+  std::string why = loadings.reason;
+  for (const PolarCatalogue::Entry* entry : loadings.entries) {
+    blends.push_back(blend_sea_state(entry->database, sea, settings.single_value_tolerance));
+    if (!blends.back().reason.empty() && why.find(blends.back().reason) == std::string::npos)
+      why += (why.empty() ? "" : "; ") + blends.back().reason;
+  }
+  if (reason != nullptr) *reason = why;
   PolarLookup out;
-  out.loading_name = db.loading;
-  out.gm_m = db.gm_m;
-  out.natural_roll_period_s = db.natural_roll_period_s > 0.0 ? db.natural_roll_period_s : kNaN;
+  const bool one = loadings.entries.size() == 1;
+  out.loading_name = one ? first.loading : loading_name;
+  out.gm_m = one ? first.gm_m : gm_m;
+  double period = 0.0;
+  for (std::size_t e = 0; e < loadings.entries.size(); ++e) {
+    const double t = loadings.entries[e]->database.natural_roll_period_s;
+    period += loadings.weights[e] * (t > 0.0 ? t : kNaN);
+  }
+  out.natural_roll_period_s = period;
   out.hs_m = sea.hs_m;
   out.tp_s = sea.tp_s;
   out.spectrum_type = sea.spectrum_type;
   out.wave_direction_from_rad = sea.wave_direction_from_rad;
   out.roll_threshold_rad = settings.roll_threshold_rad;
   out.disagreement_tolerance_rad = settings.disagreement_tolerance_rad;
-  out.database_name = entry.name;
+  out.database_name = loadings.entries.front()->name;
+  for (std::size_t e = 1; e < loadings.entries.size(); ++e)
+    out.database_name += " + " + loadings.entries[e]->name;
 
   // The grid: the speeds of the first polar of the family (or of the database), true headings
   // every heading_step from north.
-  const io::Polar& axes = blend.polars.empty() ? db.polars.front() : *blend.polars.front();
+  const io::Polar& axes =
+      blends.front().polars.empty() ? first.polars.front() : *blends.front().polars.front();
   for (double speed_kn : axes.speed_kn) out.speeds_m_s.push_back(kn_to_m_s(speed_kn));
   const auto n_headings = std::min(
       kMaxHeadings, static_cast<std::size_t>(std::lround(2.0 * kPi / settings.heading_step_rad)));
@@ -277,12 +372,25 @@ PolarLookup make_polar_lookup(const PolarCatalogue::Entry& entry, const PolarSea
   const auto mu_deg = [&](double heading_rad) {
     return rad_to_deg(relative_wave_heading(heading_rad, sea.wave_direction_from_rad));
   };
+  // The databases' value at a relative heading and speed, blended in GM (NaN where any is).
+  const auto database_value = [&](double mu, double speed_kn) {
+    PolarValue v{0.0, 0.0, 0.0};
+    for (std::size_t e = 0; e < blends.size(); ++e) {
+      const PolarValue one_value = blended_value(blends[e], mu, speed_kn, threshold_deg);
+      v.mean_max_roll_deg += loadings.weights[e] * one_value.mean_max_roll_deg;
+      v.worst_max_roll_deg += loadings.weights[e] * one_value.worst_max_roll_deg;
+      v.exceedance_probability += loadings.weights[e] * one_value.exceedance_probability;
+    }
+    return v;
+  };
   for (std::size_t i = 0; i < out.speeds_m_s.size(); ++i) {
     for (std::size_t j = 0; j < n_headings; ++j) {
-      const PolarValue v = blended_value(blend, mu_deg(out.headings_rad[j]), axes.speed_kn[i]);
+      const PolarValue v = database_value(mu_deg(out.headings_rad[j]), axes.speed_kn[i]);
       PolarCell cell;
       cell.max_roll_rad = deg_to_rad(v.mean_max_roll_deg);
-      cell.exceedance_probability = kNaN;  // the databases hold no probabilities
+      // NaN where the databases keep no probability at this threshold (schema 1).
+      cell.exceedance_probability =
+          std::isnan(v.mean_max_roll_deg) ? kNaN : v.exceedance_probability;
       cell.not_recommended = v.worst_max_roll_deg > threshold_deg;
       cell.provenance =
           std::isnan(v.mean_max_roll_deg) ? PolarProvenance::kNone : PolarProvenance::kDatabase;
@@ -312,7 +420,7 @@ PolarLookup make_polar_lookup(const PolarCatalogue::Entry& entry, const PolarSea
     if (taken[index]) continue;  // the first track (the current one) keeps the cell
     taken[index] = true;
     const PolarValue at_track =
-        blended_value(blend, mu_deg(track.heading_rad), m_s_to_kn(track.speed_m_s));
+        database_value(mu_deg(track.heading_rad), m_s_to_kn(track.speed_m_s));
     PolarCell& cell = out.cells[index];
     cell.max_roll_rad = track.expected_max_roll_rad;
     cell.exceedance_probability = kNaN;
@@ -332,6 +440,16 @@ PolarLookup make_polar_lookup(const PolarCatalogue::Entry& entry, const PolarSea
     }
   }
   return out;
+}
+
+PolarLookup make_polar_lookup(const PolarCatalogue::Entry& entry, const PolarSeaQuery& sea,
+                              const std::vector<LiveTrack>& live, const PolarSettings& settings,
+                              std::string* reason) {
+  PolarCatalogue::LoadingBlend one;
+  one.entries = {&entry};
+  one.weights = {1.0};
+  return make_polar_lookup(one, entry.database.loading, entry.database.gm_m, sea, live, settings,
+                           reason);
 }
 
 }  // namespace sas::roll_advisor

@@ -43,13 +43,15 @@ std::optional<EvaluationResult> PolarLookupEvaluator::evaluate(const EvaluationI
   // ship's when the loading gives KG only).
   const double gm =
       std::isnan(inputs.loading.gm_m) ? result->risk.condition.gm_m : inputs.loading.gm_m;
-  const PolarCatalogue::Entry* entry = catalogue_.select(inputs.loading.name, gm);
-  if (entry == nullptr) return result;
+  // A loading no database names is interpolated in GM between the two that bracket it.
+  const PolarCatalogue::LoadingBlend loadings = catalogue_.blend_loading(inputs.loading.name, gm);
+  if (loadings.entries.empty()) return result;
   std::string flag;
   std::string failure;
   try {
     result->polar =
-        make_polar_lookup(*entry, polar_sea_query(inputs.spectrum), result->live, settings_, &flag);
+        make_polar_lookup(loadings, inputs.loading.name, gm, polar_sea_query(inputs.spectrum),
+                          result->live, settings_, &flag);
     result->polar->source_risk_evaluation_id = 0;  // the service numbers the risk afterwards
   } catch (const sas::InputError& error) {
     // The live risk stands on its own: the bridge loses the polar, not the assessment.
@@ -69,6 +71,10 @@ EvaluatorStatus PolarLookupEvaluator::status() const {
   std::lock_guard lock(mutex_);
   if (!lookup_failure_.empty()) {
     status.reason += (status.reason.empty() ? "" : "; ") + ("no polar: " + lookup_failure_);
+  }
+  // A lookup outside the databases' range (or not interpolated in GM) says so in health too.
+  if (!last_flag_.empty()) {
+    status.reason += (status.reason.empty() ? "" : "; ") + ("polar: " + last_flag_);
   }
   return status;
 }

@@ -16,6 +16,8 @@
 #include <thread>
 
 #include "barge_vessel.h"
+#include "campaign_fixture.h"
+#include "sas/io/polar_database_file.h"
 #include "sas_cli_runner.h"
 
 namespace {
@@ -144,6 +146,59 @@ TEST_F(SingleNodeSlurm, AJobArrayOverTheManifestMergesIntoTheLocalRun) {
   r = run_sas("survey merge --manifest " + manifest.string());
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_EQ(rows_without_date(cluster / "report.csv"), rows_without_date(local / "report.csv"));
+}
+
+// The campaign's path (issue 22): plan, deploy/slurm/campaign.sbatch over every campaign chunk
+// (two loadings x two survey chunks), merge; the database equals the one a local run merges.
+TEST_F(SingleNodeSlurm, ACampaignArrayMergesIntoTheLocalCampaignDatabase) {
+  const sas::test::CampaignFolder folder("slurm");
+  const std::string env = folder.environment() + " ";
+  const fs::path campaign = folder.write_campaign("c.pbtxt");
+  const fs::path local = folder.dir() / "local", cluster = folder.dir() / "cluster";
+  for (const fs::path& out : {local, cluster}) {
+    const CliResult r =
+        run_sas("campaign plan --campaign " + campaign.string() + " --out " + out.string(), env);
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+  }
+  CliResult r = run_sas("campaign run --manifest " + (local / "campaign.json").string(), env);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  // Submitted, then polled: sbatch --wait backs off to 32 s between its checks.
+  const fs::path job_id = dir_ / "campaign_job";
+  const std::string sbatch =
+      env_ + env + "sbatch --parsable --array=0-3 --output=" + (dir_ / "campaign_%a.log").string() +
+      " " + SAS_SOURCE_DIR + "/deploy/slurm/campaign.sbatch " +
+      (cluster / "campaign.json").string() + " " + SAS_BINARY_DIR + "/bin/sas >" + job_id.string();
+  ASSERT_EQ(std::system(sbatch.c_str()), 0) << log();
+  const std::string id = text_of(job_id).substr(0, text_of(job_id).find_first_of(";\n"));
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(120);
+  while (std::system((env_ + "squeue -h -j " + id + " 2>/dev/null | grep -q .").c_str()) == 0) {
+    ASSERT_LT(std::chrono::steady_clock::now(), deadline) << "the array did not finish\n" << log();
+    std::this_thread::sleep_for(std::chrono::milliseconds(200));
+  }
+  for (std::size_t task = 0; task < 4; ++task)
+    ASSERT_TRUE(fs::exists(cluster / (task < 2 ? "LC1" : "LC2") / "chunks" /
+                           ("chunk_0000" + std::to_string(task % 2) + ".csv")))
+        << "task " << task << ":\n"
+        << text_of(dir_ / ("campaign_" + std::to_string(task) + ".log")) << log();
+  for (const fs::path& out : {local, cluster}) {
+    r = run_sas("campaign merge --manifest " + (out / "campaign.json").string() + " --out " +
+                    (out / "db.pb").string(),
+                env);
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+  }
+  const auto a = sas::io::read_polar_databases((local / "db.pb").string());
+  const auto b = sas::io::read_polar_databases((cluster / "db.pb").string());
+  ASSERT_EQ(a.size(), 2U);
+  ASSERT_EQ(b.size(), 2U);
+  for (std::size_t l = 0; l < a.size(); ++l) {
+    EXPECT_EQ(a[l].fingerprint.digest, b[l].fingerprint.digest);
+    ASSERT_EQ(a[l].polars.size(), b[l].polars.size());
+    for (std::size_t p = 0; p < a[l].polars.size(); ++p) {
+      EXPECT_EQ(a[l].polars[p].max_roll_deg, b[l].polars[p].max_roll_deg);
+      EXPECT_EQ(a[l].polars[p].exceedance_probability, b[l].polars[p].exceedance_probability);
+      EXPECT_EQ(a[l].polars[p].p95_max_roll_deg, b[l].polars[p].p95_max_roll_deg);
+    }
+  }
 }
 
 }  // namespace

@@ -164,10 +164,10 @@ TEST_F(PolarFile, RejectsAnUnparsableFile) {
 }
 
 TEST_F(PolarFile, RejectsAnotherSchemaVersionNamingBoth) {
-  write_raw(path("v2.polar"), [](auto& m) { m.set_schema_version(2); });
-  EXPECT_THAT(read_error(path("v2.polar")),
-              AllOf(HasSubstr("v2.polar"), HasSubstr("schema_version 2"),
-                    HasSubstr("reads schema_version 1")));
+  write_raw(path("v3.polar"), [](auto& m) { m.set_schema_version(3); });
+  EXPECT_THAT(read_error(path("v3.polar")),
+              AllOf(HasSubstr("v3.polar"), HasSubstr("schema_version 3"),
+                    HasSubstr("reads schema_version 1..2")));
 }
 
 TEST_F(PolarFile, RejectsValuesThatDoNotFillTheGrid) {

@@ -281,7 +281,11 @@ TEST(PolarLookup, FailedLookupKeepsTheLiveRiskAndSaysWhy) {
   PolarCatalogue catalogue;
   ASSERT_EQ(catalogue.add(database("LC1", 1.973), "lc1.pb", "c11"), "");
   LiveEvaluator inner;
-  PolarLookupEvaluator evaluator(inner, catalogue, PolarSettings{}, {});
+  // Tz within 10 % of the database's one sea state is inside it (as in the test above): a sea
+  // outside it is reported in health too (issue 22), which is not what this test is about.
+  PolarSettings settings;
+  settings.single_value_tolerance = 0.1;
+  PolarLookupEvaluator evaluator(inner, catalogue, settings, {});
   EvaluationInputs inputs;
   inputs.loading.name = "LC1";
   inputs.loading.gm_m = 1.973;
@@ -296,6 +300,33 @@ TEST(PolarLookup, FailedLookupKeepsTheLiveRiskAndSaysWhy) {
               HasSubstr("no polar: polar lookup: the spectrum has no parametric partition"));
 
   // The next sea the databases can answer clears it.
+  inputs.spectrum.partitions[0].hs_m = 4.0;
+  ASSERT_TRUE(evaluator.evaluate(inputs, {}));
+  EXPECT_EQ(evaluator.status().reason, "inner");
+}
+
+// Issue 22: a sea outside the databases is said in the lookup (cells without data, the reason)
+// and in health, and the live risk stays; a sea inside clears it.
+TEST(PolarLookup, SeaOutsideTheDatabasesIsSaidInHealthAndTheLiveRiskStays) {
+  PolarCatalogue catalogue;
+  ASSERT_EQ(catalogue.add(database("LC1", 1.973), "lc1.pb", "c11"), "");
+  LiveEvaluator inner;
+  PolarSettings settings;
+  settings.single_value_tolerance = 0.1;
+  settings.heading_step_rad = sas::deg_to_rad(90.0);
+  PolarLookupEvaluator evaluator(inner, catalogue, settings, {});
+  EvaluationInputs inputs;
+  inputs.loading.name = "LC1";
+  inputs.loading.gm_m = 1.973;
+  inputs.spectrum.type = SpectrumType::kJonswap;
+  inputs.spectrum.partitions.push_back({WavePartitionKind::kSwell, 9.0, 12.8, 0.0, 0.0, 3.3});
+  std::optional<EvaluationResult> result = evaluator.evaluate(inputs, {});
+  ASSERT_TRUE(result && result->polar);
+  EXPECT_EQ(result->polar->cells[1].provenance, PolarProvenance::kNone);
+  ASSERT_EQ(result->live.size(), 1U);
+  EXPECT_THAT(evaluator.status().reason,
+              HasSubstr("inner; polar: sea state outside the database (irregular jonswap (Hs, "
+                        "Tz)): Hs 9 m"));
   inputs.spectrum.partitions[0].hs_m = 4.0;
   ASSERT_TRUE(evaluator.evaluate(inputs, {}));
   EXPECT_EQ(evaluator.status().reason, "inner");

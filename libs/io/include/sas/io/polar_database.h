@@ -48,14 +48,48 @@ struct Polar {
   std::vector<double> mean_max_roll_deg;     // mean over realisations
   std::vector<double> significant_roll_deg;  // of the worst realisation
   std::vector<bool> capsized;
+  // Schema 2 (each empty or headings x speeds values; see idl/polar_database.proto).
+  std::vector<double> p95_max_roll_deg;          // 95th percentile of the maximum
+  std::vector<double> exceedance_threshold_deg;  // increasing, > 0
+  std::vector<double> exceedance_probability;    // thresholds x cells, row-major by threshold
+  std::vector<double> first_exceedance_s;        // earliest over realisations; NaN: never
+  double first_exceedance_threshold_deg = 0.0;
+  std::vector<std::uint32_t> realisations_finished;  // per cell; a diverged one is left out
 
   double at(std::size_t heading_index, std::size_t speed_index) const {
     return max_roll_deg[heading_index * speed_kn.size() + speed_index];
   }
 };
 
+/// The simulator's model version a schema-2 database was computed with; a reader refuses a
+/// database of another version (its polars are stale). Change it when a model change alters the
+/// survey's rolls.
+inline constexpr const char* kPolarModelVersion = "sas-roll-2026-12-24";
+
+/// What a database was computed for (schema 2); all empty in a schema-1 file.
+struct PolarFingerprint {
+  std::string vessel;
+  std::string loading;
+  std::string model_version;
+  std::string model_settings;
+  std::string hydro_fingerprint;
+  std::string loading_properties;
+  std::string digest;  // 16 hex digits over the fields above (polar_fingerprint_digest)
+};
+
+/// The campaign a database came from (schema 2; empty name: not from a campaign).
+struct PolarCampaignAxes {
+  std::string name;
+  std::string definition;
+  std::vector<double> hs_m, tp_s, gamma;
+  std::string spectrum;
+  bool headings_mirrored = false;
+  std::uint32_t realisations = 0;
+};
+
 struct PolarDatabase {
-  static constexpr std::uint32_t kSchemaVersion = 1;
+  static constexpr std::uint32_t kSchemaVersion = 2;
+  static constexpr std::uint32_t kOldestSchemaVersion = 1;
   std::string vessel;
   std::string loading;
   double displacement_t = 0.0;
@@ -65,6 +99,15 @@ struct PolarDatabase {
   double natural_roll_period_s = 0.0;
   PolarProvenance provenance;
   std::vector<Polar> polars;
+  PolarFingerprint fingerprint;
+  PolarCampaignAxes campaign;
+};
+
+/// A campaign database: one PolarDatabase per loading of one vessel, in one file.
+struct PolarCampaignDatabase {
+  std::string vessel;
+  PolarCampaignAxes campaign;
+  std::vector<PolarDatabase> loadings;
 };
 
 }  // namespace sas::io

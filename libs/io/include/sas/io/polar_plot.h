@@ -9,6 +9,7 @@
 #pragma once
 
 #include <string>
+#include <vector>
 
 #include "sas/io/polar_database.h"
 
@@ -22,6 +23,14 @@ struct PolarPlotOptions {
   bool imo_overlay = false;     ///< hatch and outline the cells at or above threshold_deg
   bool mirror = false;          ///< mirror 0..180 deg to port; needs headings in 0..180
   double scale_max_deg = 0.0;   ///< top of the colour scale; 0: rounded up from the data
+  /// Points marked on the polar (the ship's heading and speed, the advised one): a diamond
+  /// (class "marker") at relative heading heading_deg (0..360) and speed_kn, with its label.
+  struct Marker {
+    double heading_deg = 0.0;
+    double speed_kn = 0.0;
+    std::string label;
+  };
+  std::vector<Marker> markers{};
 };
 
 /// Where the polar sits on the page, for callers and tests that locate a cell: the point of

@@ -56,6 +56,9 @@ struct IntegrationSettings {
   double output_interval = 0.5;           ///< sampling of the series the summary uses [s], > 0
   double initial_roll = deg_to_rad(2.0);  ///< roll seed at t = 0 [rad], |.| < 90 deg
   double threshold = deg_to_rad(25.0);    ///< for the time of first exceedance [rad], > 0
+  /// A run that diverges (RK4 unstable at this step, e.g. fast in following seas) is run again
+  /// at a quarter of the step, up to this many times (0..4; 0: it stays diverged, NaN).
+  int diverged_retries = 0;
 
   /// Throws sas::InputError starting with `context` and naming the flag.
   void validate(const std::string& context) const;

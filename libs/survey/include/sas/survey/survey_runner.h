@@ -46,7 +46,8 @@ SurveyRunSummary run_survey(const CaseContext& context, const SurveySpec& spec,
                             std::span<const std::size_t> indices, const SurveyRunOptions& options,
                             const RunCallback& on_finished, const std::string& command = "survey");
 
-/// The record of one run of `spec` (what each worker does).
+/// The record of one run of `spec` (what each worker does); a diverged run is retried at a
+/// quarter of the step up to spec.settings.integration.diverged_retries times.
 RunRecord run_one(const CaseContext& context, const SurveySpec& spec, const RunCase& run,
                   const std::vector<SurveySeaState>& states,
                   const motion::SimulationOptions& simulation);

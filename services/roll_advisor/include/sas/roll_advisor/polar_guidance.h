@@ -20,9 +20,18 @@
 // grid cell nearest to it (within half a grid step) with its expected maximum roll and its
 // exceedance probability; live_disagrees is set when it differs from the database's value AT
 // THE TRACK (interpolated there, not at the cell centre) by more than the tolerance.
+// EXCEEDANCE. A schema-2 database (`sas campaign`) keeps P(max roll > threshold) per cell; the
+// lookup's probability is interpolated like the roll where the polars keep the service's roll
+// threshold, else NaN.
+// GM. A loading whose name no database has is served by the two databases whose GM brackets its
+// GM (linear in GM, each interpolated to the sea state first; a cell is NaN where either is).
+// Where none brackets it the nearest GM's database is used and the lookup's reason says so.
+// STALE DATABASES. A schema-2 database of another model version, or whose fingerprint does not
+// match its digest, is refused at load (sas/io/polar_database_file.h polar_database_refusal).
 #pragma once
 
 #include <filesystem>
+#include <span>
 #include <string>
 #include <vector>
 
@@ -45,7 +54,7 @@ AxisPosition locate(const std::vector<double>& axis, double x, double single_val
 /// Bilinear interpolation of a polar's values (row-major by heading, like Polar::max_roll_deg)
 /// at relative heading `mu_deg` (0..360, folded when the polar covers 0..180 only) and
 /// `speed_kn`. NaN outside the axes or next to a run that did not finish.
-double interpolate_polar(const io::Polar& polar, const std::vector<double>& values, double mu_deg,
+double interpolate_polar(const io::Polar& polar, std::span<const double> values, double mu_deg,
                          double speed_kn);
 
 /// The sea state the lookup is for.
@@ -67,12 +76,15 @@ struct SeaStateBlend {
 SeaStateBlend blend_sea_state(const io::PolarDatabase& db, const PolarSeaQuery& sea,
                               double single_value_tolerance);
 
-/// Expected (mean) and worst maximum roll [deg] at one relative heading and speed; NaN: no data.
+/// Expected (mean) and worst maximum roll [deg] at one relative heading and speed, and
+/// P(max roll > threshold_deg) where every polar of the blend keeps that threshold; NaN: no data.
 struct PolarValue {
   double mean_max_roll_deg = 0.0;
   double worst_max_roll_deg = 0.0;
+  double exceedance_probability = 0.0;
 };
-PolarValue blended_value(const SeaStateBlend& blend, double mu_deg, double speed_kn);
+PolarValue blended_value(const SeaStateBlend& blend, double mu_deg, double speed_kn,
+                         double threshold_deg = 0.0);
 
 /// The loaded databases.
 class PolarCatalogue {
@@ -85,11 +97,22 @@ class PolarCatalogue {
   /// (unreadable, invalid, another vessel, more speeds than PolarLookupV1 carries); the
   /// databases loaded before are kept either way.
   std::string load(const std::filesystem::path& path, const std::string& vessel);
-  /// As load() for a database in memory.
+  /// As load() for a database in memory. A campaign file adds one entry per loading, named
+  /// "FILE (LOADING)"; any loading refused refuses the file.
   std::string add(io::PolarDatabase database, const std::string& name, const std::string& vessel);
   const std::vector<Entry>& entries() const { return entries_; }
   /// See SELECTION; nullptr when there is none.
   const Entry* select(const std::string& loading_name, double gm_m) const;
+
+  /// The databases a loading is served by, with their weights (see GM): the named one; else the
+  /// two bracketing `gm_m`; else the nearest (`reason` says it is not interpolated). Empty
+  /// without databases.
+  struct LoadingBlend {
+    std::vector<const Entry*> entries;
+    std::vector<double> weights;  // sum 1
+    std::string reason;           // "" when named or bracketed
+  };
+  LoadingBlend blend_loading(const std::string& loading_name, double gm_m) const;
 
  private:
   std::vector<Entry> entries_;
@@ -100,5 +123,12 @@ class PolarCatalogue {
 PolarLookup make_polar_lookup(const PolarCatalogue::Entry& entry, const PolarSeaQuery& sea,
                               const std::vector<LiveTrack>& live, const PolarSettings& settings,
                               std::string* reason = nullptr);
+
+/// The lookup for a loading served by several databases (PolarCatalogue::blend_loading), for
+/// the loading `loading_name` of GM `gm_m`. `blend` must not be empty.
+PolarLookup make_polar_lookup(const PolarCatalogue::LoadingBlend& blend,
+                              const std::string& loading_name, double gm_m,
+                              const PolarSeaQuery& sea, const std::vector<LiveTrack>& live,
+                              const PolarSettings& settings, std::string* reason = nullptr);
 
 }  // namespace sas::roll_advisor
