@@ -49,11 +49,17 @@ sas_add_test_dir(test_voyage_tools unit/voyage_tools unit sas::voyage_tools sas:
 sas_add_test_dir(test_voyage_integration integration/voyage integration sas::voyage_tools
                  sas::roll_advisor sas::dds_common sas::recording)
 sas_add_test_dir(test_bridge unit/bridge unit sas::bridge_display PkgConfig::CAIRO)
+# The bridge web display's page state and its HTTP + WebSocket server (Boost.Beast, headers).
+find_package(Boost 1.74 REQUIRED)
+sas_add_test_dir(test_bridge_web unit/bridge_web unit sas::bridge_web_core Boost::headers
+                 protobuf::libprotobuf)
+sas_add_test_dir(test_bridge_web_integration integration/bridge_web integration sas::bridge_web
+                 sas::dds_common Boost::headers protobuf::libprotobuf)
 sas_add_test_dir(test_hil unit/hil unit sas::hil_rig_logic)
 sas_add_test_dir(test_hil_integration integration/hil integration sas::hil_rig sas::roll_advisor
                  sas::dds_common sas::io sas::motion)  # motion: the C11 fixture
 sas_add_test_dir(test_security_integration integration/security integration sas::roll_advisor
-                 sas::dds_common sas::core)
+                 sas::dds_common sas::core sas::bridge_web Boost::headers protobuf::libprotobuf)
 sas_add_test_dir(test_durable_state unit/durable_state unit sas::roll_advisor sas::proto)
 sas_add_test_dir(test_dds_security unit/dds_security unit sas::roll_advisor sas::dds_common
                  sas::core)
@@ -106,3 +112,34 @@ add_test(NAME voyage_mcap_core_interop
                  $<TARGET_FILE:test_voyage_tools> ${CMAKE_CURRENT_SOURCE_DIR}/unit/recording/mcap_check
                  ${CMAKE_CURRENT_BINARY_DIR}/unit/voyage_tools/mcap_check VoyageMcapInterop.WritesFixture)
 set_tests_properties(voyage_mcap_core_interop PROPERTIES LABELS integration TIMEOUT 300)
+
+# The bridge web page in Debian's headless Chromium (playwright-core, pinned in
+# browser/bridge_web/package-lock.json, installed with npm ci into the build tree), against a real
+# roll_advisor on the bundled voyage. Screenshots stay in the build tree as test artefacts.
+add_test(NAME bridge_web_browser
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/browser/bridge_web/run_browser_test.sh
+                 ${CMAKE_BINARY_DIR}/bin ${CMAKE_CURRENT_SOURCE_DIR}/browser/bridge_web
+                 ${CMAKE_CURRENT_BINARY_DIR}/browser/bridge_web)
+set_tests_properties(bridge_web_browser PROPERTIES LABELS browser TIMEOUT 600 RUN_SERIAL TRUE)
+# The load benchmark (tests/bench/bridge_web/run_load_bench.sh: browsers x updates a second for a
+# time, nothing lost or reordered, the server's memory sampled): its stand-in for the roll advisor,
+# and a short smoke run (3 browsers, 5 s) so that ctest sees it work; the figures come from the
+# full run by hand.
+add_executable(bridge_web_load_publisher bench/bridge_web/load_publisher.cpp)
+target_link_libraries(bridge_web_load_publisher PRIVATE sas::roll_advisor sas::dds_common
+                                                        sas::dds_types sas_warnings)
+add_test(NAME bridge_web_load_smoke
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/bench/bridge_web/run_load_bench.sh
+                 ${CMAKE_BINARY_DIR}/bin ${CMAKE_CURRENT_BINARY_DIR}/bench/bridge_web_smoke
+                 --browsers 3 --rate-hz 10 --duration-s 5)
+set_tests_properties(bridge_web_load_smoke PROPERTIES LABELS "browser;bench" TIMEOUT 300
+                                                      RUN_SERIAL TRUE)
+
+# The Kubernetes Indexed Job manifests against the Job schema's fields (no cluster here; issue 22).
+find_package(Python3 COMPONENTS Interpreter)
+if(Python3_Interpreter_FOUND)
+  add_test(NAME k8s_job_manifests
+           COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/deploy/check_k8s_jobs.py
+                   ${SAS_SOURCE_DIR})
+  set_tests_properties(k8s_job_manifests PROPERTIES LABELS unit)
+endif()

@@ -9,8 +9,11 @@
 # as fast as the service keeps up, on the replay's simulated clock, and prints what the bridge
 # sees (`sas bridge --plain`: alerts as they rise and clear, the risk figures). Writes the last
 # polar lookup as PNG into $SAS_DEMO_OUT (default build/demo). Exits when the voyage ends and
-# prints where the time went. Everything stays on this machine: DDS over shared memory only,
-# domain 57 ($SAS_DEMO_DOMAIN). Build directory: build/ ($SAS_BUILD_DIR).
+# prints where the time went. The bridge display is also served as a web page on
+# http://127.0.0.1:8023/ ($SAS_DEMO_WEB_PORT); with SAS_DEMO_SCREENSHOT=1 headless Chromium saves
+# it at the alarm and after the course change into $SAS_DEMO_OUT. Everything stays on this
+# machine: DDS over shared memory only, domain 57 ($SAS_DEMO_DOMAIN), the page on loopback.
+# Build directory: build/ ($SAS_BUILD_DIR).
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 build="${SAS_BUILD_DIR:-$root/build}"
@@ -73,10 +76,60 @@ echo "== bridge display (plain): what the officer of the watch sees"
 bridge=$!
 pids+=("$bridge")
 
+# The bridge display as a web page on this machine only (loopback), port $SAS_DEMO_WEB_PORT.
+web_port="${SAS_DEMO_WEB_PORT:-8023}"
+"$bin/sas" bridge --web --listen "127.0.0.1:$web_port" --domain "$domain" --transport shm \
+  --clock dds > "$out/bridge_web.log" 2>&1 &
+pids+=("$!")
+for _ in $(seq 100); do grep -q "^bridge web: http" "$out/bridge_web.log" && break; sleep 0.1; done
+grep -q "^bridge web: http" "$out/bridge_web.log" ||
+  { echo "demo: the bridge web page did not start:" >&2; cat "$out/bridge_web.log" >&2; exit 1; }
+web_url="$(sed -n 's/^bridge web: //p' "$out/bridge_web.log" | head -1)"
+echo "== bridge display (web): $web_url (open it in a browser on this machine)"
+
+# SAS_DEMO_SCREENSHOT=1: the replay pauses at the alarm (06:11:30, before the recorded
+# acknowledgement) and after the course change (06:21, on 090), and headless Chromium saves the
+# page each time into $out (bridge_web_alarm.png, bridge_web_course_change.png).
+screenshot_pauses=()
+if [[ "${SAS_DEMO_SCREENSHOT:-0}" == 1 ]]; then
+  chromium="${SAS_CHROMIUM:-$(command -v chromium || true)}"
+  [[ -x "$chromium" ]] || { echo "demo: SAS_DEMO_SCREENSHOT=1 needs Debian's chromium" \
+    "(tools/install-deps.sh installs it)" >&2; exit 1; }
+  screenshot_pauses=(--pause-at-s 690 --pause-at-s 1260)
+fi
+take_screenshots() {
+  local replay_pid=$1 name pauses=0
+  for name in alarm course_change; do
+    pauses=$((pauses + 1))
+    # The replay says on stderr when it pauses (once per pause).
+    until [[ $(grep -c "paused" "$out/replay.err" 2>/dev/null) -ge $pauses ]]; do
+      kill -0 "$replay_pid" 2>/dev/null || return 0
+      sleep 0.2
+    done
+    sleep 2  # the page draws the last updates
+    "$chromium" --headless=new --no-sandbox --disable-gpu --hide-scrollbars \
+      --window-size=1400,1250 --timeout=3000 \
+      --screenshot="$out/bridge_web_$name.png" "$web_url" >/dev/null 2>&1 ||
+      echo "demo: chromium could not save $out/bridge_web_$name.png" >&2
+    echo "== screenshot of the bridge page ($name): $out/bridge_web_$name.png"
+    kill -USR1 "$replay_pid"
+  done
+}
+
 echo "== replaying $(basename "$voyage") as fast as the service keeps up"
 replay_started=$SECONDS
-"$bin/sas" replay "$voyage" --as-fast-as-service --domain "$domain" --transport shm \
-  --service-timeout-s 600 --json > "$out/replay.json"
+if [[ ${#screenshot_pauses[@]} -gt 0 ]]; then
+  # Without --json: the replay then says on stderr when it pauses.
+  "$bin/sas" replay "$voyage" --as-fast-as-service --domain "$domain" --transport shm \
+    --service-timeout-s 600 "${screenshot_pauses[@]}" > "$out/replay.txt" 2> "$out/replay.err" &
+  replay_pid=$!
+  take_screenshots "$replay_pid"
+  wait "$replay_pid"
+  echo "{\"summary\": \"$(head -1 "$out/replay.txt")\"}" > "$out/replay.json"
+else
+  "$bin/sas" replay "$voyage" --as-fast-as-service --domain "$domain" --transport shm \
+    --service-timeout-s 600 --json > "$out/replay.json"
+fi
 replay_s=$((SECONDS - replay_started))
 
 # Let the bridge print the last risk and alerts, then stop it and the service.

@@ -17,11 +17,14 @@ packages=(
   libcli11-dev
   zlib1g-dev
   libcairo2-dev
+  libboost-dev  # Boost.Beast (header-only): the bridge web display's HTTP + WebSocket server
 )
 if ! $demo_only; then
   packages+=(
     slurmctld slurmd slurm-client  # the survey's single-node Slurm test (auth/none, no munge)
+    python3-yaml  # the Kubernetes Job manifests' schema test (tests/deploy/check_k8s_jobs.py)
     clang libclang-rt-14-dev  # tools/fuzz.sh: libFuzzer and the sanitizers
+    chromium  # the bridge web page's browser tests (headless, driven by playwright-core)
   )
 fi
 

@@ -19,6 +19,7 @@
 
 #include "bridge_signals.h"
 #include "bridge_terminal.h"
+#include "bridge_web_run.h"
 #include "sas/bridge_display/bridge_feed.h"
 #include "sas/bridge_display/bridge_lines.h"
 #include "sas/bridge_display/bridge_link.h"
@@ -43,6 +44,8 @@ struct Options {
   double until_idle_s = 0.0;
   std::string export_polar;
   std::string source = "bridge-sas";
+  bool web = false;  // --web: the page of services/bridge_web instead
+  BridgeWebRunOptions web_options;
 };
 
 // Messages from the DDS listener threads to the display loop.
@@ -257,9 +260,26 @@ void register_bridge(CLI::App& app) {
                       "write the current polar as PNG (on every new polar)");
   command->add_option("--source", options->source,
                       "workstation name sent with commands (\"bridge...\" = task station)");
+  command->add_flag("--web", options->web,
+                    "serve the bridge display as a web page (HTTP + WebSocket), see --listen");
+  command->add_option("--listen", options->web_options.listen,
+                      "with --web: HOST:PORT to listen on (default 127.0.0.1:8080, loopback)");
+  command->add_option("--page-dir", options->web_options.page_dir,
+                      "with --web: folder of the page's files (default: services/bridge_web/web)");
+  command->add_option("--clock", options->web_options.clock,
+                      "with --web: system | dds (stamp commands with a replay's rt/sys/clock)");
+  command->add_option("--security-pki", options->web_options.security_pki,
+                      "with --web: DDS Security as the bridge workstation (a make_pki.sh folder)");
   command->callback([options] {
     validate(*options);
-    if (options->plain) {
+    if (options->web) {
+      BridgeWebRunOptions web = options->web_options;
+      web.domain = options->domain;
+      web.transport = options->transport;
+      web.run_for_s = options->run_for_s;
+      web.source = options->source == "bridge-sas" ? std::string("bridge-web") : options->source;
+      run_bridge_web(web);
+    } else if (options->plain) {
       run_plain(*options);
     } else {
       run_interactive(*options);

@@ -14,6 +14,7 @@ void register_rao(CLI::App& app);
 void register_mathieu(CLI::App& app);
 void register_simulate(CLI::App& app);
 void register_survey(CLI::App& app);
+void register_campaign(CLI::App& app);
 void register_sgisc(CLI::App& app);
 void register_circ1228(CLI::App& app);
 void register_decay(CLI::App& app);
@@ -44,6 +45,7 @@ void register_commands(CLI::App& app) {
   register_mathieu(app);
   register_simulate(app);
   register_survey(app);
+  register_campaign(app);
   register_sgisc(app);
   register_circ1228(app);
   register_decay(app);

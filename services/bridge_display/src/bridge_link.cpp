@@ -96,13 +96,14 @@ struct BridgeLink::Impl {
 
 BridgeLink::BridgeLink(std::uint32_t domain_id, dc::Transport transport,
                        const std::string& participant_name, Handler on_message,
-                       std::function<ra::TimeNs()> arrival_clock)
+                       std::function<ra::TimeNs()> arrival_clock,
+                       const std::optional<dc::SecurityOptions>& security)
     : impl_(std::make_unique<Impl>()) {
   impl_->handler = std::move(on_message);
   impl_->clock = arrival_clock
                      ? std::move(arrival_clock)
                      : std::function<ra::TimeNs()>([] { return ra::SystemClock().now(); });
-  impl_->participant = dc::make_participant(domain_id, transport, participant_name);
+  impl_->participant = dc::make_participant(domain_id, transport, participant_name, security);
   impl_->publisher = impl_->participant->create_publisher(fdds::PUBLISHER_QOS_DEFAULT);
   impl_->subscriber = impl_->participant->create_subscriber(fdds::SUBSCRIBER_QOS_DEFAULT);
   if (impl_->publisher == nullptr || impl_->subscriber == nullptr) {
@@ -143,5 +144,7 @@ bool BridgeLink::matched() const {
   }
   return true;
 }
+
+fdds::DomainParticipant& BridgeLink::participant() { return *impl_->participant; }
 
 }  // namespace sas::bridge_display

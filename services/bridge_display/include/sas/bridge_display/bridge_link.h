@@ -8,6 +8,7 @@
 #include <cstdint>
 #include <functional>
 #include <memory>
+#include <optional>
 #include <string>
 
 #include "sas/bridge_display/output_message.h"
@@ -20,11 +21,14 @@ class BridgeLink {
   using Handler = std::function<void(const ReceivedMessage&)>;
 
   /// Joins `domain_id` on `transport` as `participant_name` (make_participant: shared memory
-  /// or UDP on 127.0.0.1 only). `arrival_clock` gives UTC [ns] (the system clock by default).
-  /// Throws sas::InputError on a bad domain id, std::runtime_error if Fast DDS refuses.
+  /// or UDP on 127.0.0.1 only), with DDS Security when `security` is set (the bridge
+  /// workstation's identity). `arrival_clock` gives UTC [ns] (the system clock by default).
+  /// Throws sas::InputError on a bad domain id or credential file, std::runtime_error if Fast
+  /// DDS refuses.
   BridgeLink(std::uint32_t domain_id, dds_common::Transport transport,
              const std::string& participant_name, Handler on_message,
-             std::function<roll_advisor::TimeNs()> arrival_clock = {});
+             std::function<roll_advisor::TimeNs()> arrival_clock = {},
+             const std::optional<dds_common::SecurityOptions>& security = std::nullopt);
   ~BridgeLink();
   BridgeLink(const BridgeLink&) = delete;
   BridgeLink& operator=(const BridgeLink&) = delete;
@@ -34,6 +38,10 @@ class BridgeLink {
 
   /// True when a service's writers of all four outputs and its command reader matched ours.
   bool matched() const;
+
+  /// The link's participant, for another reader on it (the simulated clock of a replay); it
+  /// lives as long as the link.
+  eprosima::fastdds::dds::DomainParticipant& participant();
 
  private:
   struct Impl;
