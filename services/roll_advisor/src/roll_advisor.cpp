@@ -615,7 +615,10 @@ double RollAdvisor::input_rate_hz(int i, std::uint64_t accepted, TimeNs now) con
 
 std::vector<SystemCondition> RollAdvisor::system_conditions(const HealthReport& health) const {
   std::vector<SystemCondition> conditions;
-  for (std::size_t i = 0; i + 1 < health.inputs.size(); ++i) {
+  // The three inputs the evaluation needs (the first kInputCount entries): the commands, the
+  // motion sensor and the refused DDS peers after them have their own rules, and no flood rate.
+  for (std::size_t i = 0; i < static_cast<std::size_t>(kInputCount) && i < health.inputs.size();
+       ++i) {
     const InputHealth& input = health.inputs[i];
     const auto instance = static_cast<std::uint32_t>(i + 1);
     conditions.push_back({input.topic + " stale", input.state == InputState::kStale,

@@ -372,6 +372,37 @@ TEST(RollAdvisorLoop, RejectionsAreCountedAndNamedInHealth) {
   EXPECT_TRUE(stale_nav);
 }
 
+// The system conditions are those of the three inputs the evaluation needs (and the service's
+// own): one acknowledgement, reported twice a second apart, is no "input flooding" of
+// rt/bam/alert_commands (the conditions loop once read the commands' and the motion sensor's
+// entries against the three inputs' flood limits, past their end: the demo's single recorded
+// command raised and cleared a flooding caution every second).
+TEST(RollAdvisorLoop, OnlyTheThreeInputsHaveStaleMissingInvalidAndFloodingConditions) {
+  Fixture f;
+  f.feed_all();
+  sas::dds::AlertCommandV1 c;
+  c.stamp_utc_ns(static_cast<unsigned long long>(f.now()));
+  c.command(sas::dds::ALERT_COMMAND_ACKNOWLEDGE);
+  c.id(3001);
+  c.instance(1);
+  c.source("bridge-1");
+  f.advisor.on_alert_command(c);
+  for (int report = 0; report < 2; ++report) {
+    f.clock.advance_s(1.0);
+    f.advisor.publish_health_now();
+    std::lock_guard lock(f.alerts.mutex);
+    int per_input = 0;
+    for (const SystemCondition& condition : f.alerts.last_conditions) {
+      EXPECT_EQ(condition.key.find("rt/bam/alert_commands"), std::string::npos) << condition.key;
+      EXPECT_EQ(condition.key.find("rt/nav/attitude"), std::string::npos) << condition.key;
+      if (condition.instance >= 1) ++per_input;
+      EXPECT_FALSE(condition.kind == SystemConditionKind::kFloodingInput && condition.active)
+          << condition.key;
+    }
+    EXPECT_EQ(per_input, 12);  // stale, missing, invalid, flooding of nav, spectrum, loading
+  }
+}
+
 TEST(RollAdvisorLoop, FailingEvaluatorIsReportedAndStopSaysStopping) {
   Fixture f;
   f.evaluator.fail = true;
