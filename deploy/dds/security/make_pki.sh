@@ -185,7 +185,7 @@ make_ca permissions_ca "ShipAtSea DDS permissions CA"
 for name in $gateways roll_advisor bridge_display recorder; do make_identity "$name"; done
 
 inputs="rt/nav/state rt/nav/attitude rt/env/wave_spectrum rt/ship/loading"
-outputs="rt/prr/risk rt/prr/risk_v2 rt/prr/polar rt/prr/detection rt/bam/alerts rt/sys/health"
+outputs="rt/prr/risk rt/prr/risk_v2 rt/prr/polar rt/prr/polar_v2 rt/prr/detection rt/bam/alerts rt/sys/health"
 commands="rt/bam/alert_commands"
 not_before="$(date -u -d '-1 day' +%Y-%m-%dT%H:%M:%S)"
 not_after="$(date -u -d "+$days days" +%Y-%m-%dT%H:%M:%S)"

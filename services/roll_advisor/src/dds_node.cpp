@@ -31,7 +31,7 @@
 #include "sas/dds_common/security_events.h"
 #include "sas/dds_common/topic_qos.h"
 #include "sas/dds_common/topics.h"
-#include "sas/roll_advisor/roll_risk_v2_conversions.h"
+#include "sas/roll_advisor/outputs_v2_conversions.h"
 #include "service_healthPubSubTypes.h"
 #include "wave_spectrumPubSubTypes.h"
 
@@ -129,6 +129,7 @@ struct DdsNode::Impl {
   fdds::DataWriter* risk_writer = nullptr;
   fdds::DataWriter* risk_v2_writer = nullptr;
   fdds::DataWriter* polar_writer = nullptr;
+  fdds::DataWriter* polar_v2_writer = nullptr;
   fdds::DataWriter* detection_writer = nullptr;
   fdds::DataWriter* alert_writer = nullptr;
   fdds::DataWriter* health_writer = nullptr;
@@ -228,6 +229,11 @@ DdsNode::DdsNode(const DdsNodeOptions& options) : impl_(std::make_unique<Impl>()
                   make_topic(participant, dds_common::kPolarTopic,
                              fdds::TypeSupport(new sas::dds::PolarLookupV1PubSubType())),
                   TopicClass::kState);
+  impl_->polar_v2_writer =
+      make_writer(publisher,
+                  make_topic(participant, dds_common::kPolarV2Topic,
+                             fdds::TypeSupport(new sas::dds::PolarLookupV2PubSubType())),
+                  TopicClass::kState);
   impl_->detection_writer = make_writer(
       publisher,
       make_topic(participant, dds_common::kDetectionTopic,
@@ -315,6 +321,8 @@ void DdsNode::publish_risk(const RollRisk& risk) {
 void DdsNode::publish_polar(const PolarLookup& polar) {
   sas::dds::PolarLookupV1 sample = to_dds(polar);
   impl_->polar_writer->write(&sample);
+  sas::dds::PolarLookupV2 v2 = to_dds_v2(polar);
+  impl_->polar_v2_writer->write(&v2);
 }
 
 void DdsNode::publish_detection(const MotionDetection& detection) {

@@ -53,6 +53,7 @@ std::optional<EvaluationResult> PolarLookupEvaluator::evaluate(const EvaluationI
         make_polar_lookup(loadings, inputs.loading.name, gm, polar_sea_query(inputs.spectrum),
                           result->live, settings_, &flag);
     result->polar->source_risk_evaluation_id = 0;  // the service numbers the risk afterwards
+    result->polar->database_reason = flag;
   } catch (const sas::InputError& error) {
     // The live risk stands on its own: the bridge loses the polar, not the assessment.
     failure = error.what();

@@ -15,6 +15,7 @@
 
 #include "sas/core/units.h"
 #include "sas/io/polar_database_file.h"
+#include "sas/roll_advisor/outputs_v2_conversions.h"
 #include "sas/roll_advisor/polar_guidance.h"
 #include "sas/roll_advisor/polar_lookup_evaluator.h"
 
@@ -327,9 +328,14 @@ TEST(PolarLookup, SeaOutsideTheDatabasesIsSaidInHealthAndTheLiveRiskStays) {
   EXPECT_THAT(evaluator.status().reason,
               HasSubstr("inner; polar: sea state outside the database (irregular jonswap (Hs, "
                         "Tz)): Hs 9 m"));
+  // The lookup itself says so too (PolarLookupV2), through the DDS form.
+  EXPECT_THAT(polar_from_dds(to_dds_v2(*result->polar)).database_reason,
+              HasSubstr("sea state outside the database (irregular jonswap (Hs, Tz)): Hs 9 m"));
   inputs.spectrum.partitions[0].hs_m = 4.0;
-  ASSERT_TRUE(evaluator.evaluate(inputs, {}));
+  result = evaluator.evaluate(inputs, {});
+  ASSERT_TRUE(result && result->polar);
   EXPECT_EQ(evaluator.status().reason, "inner");
+  EXPECT_EQ(result->polar->database_reason, "");
 }
 
 }  // namespace

@@ -13,6 +13,8 @@ inline constexpr const char* kRollRiskTopic = "rt/prr/risk";
 /// RollRiskV2 (idl/roll_risk.idl): every stage of an evaluation, with the alert's rule.
 inline constexpr const char* kRollRiskV2Topic = "rt/prr/risk_v2";
 inline constexpr const char* kPolarTopic = "rt/prr/polar";
+/// PolarLookupV2 (idl/polar_lookup.idl): the lookup and why its database cells are flagged.
+inline constexpr const char* kPolarV2Topic = "rt/prr/polar_v2";
 /// Parametric roll detected in the measured motions (idl/parametric_roll_detection.idl).
 inline constexpr const char* kDetectionTopic = "rt/prr/detection";
 inline constexpr const char* kAlertTopic = "rt/bam/alerts";

@@ -1,6 +1,7 @@
 // The service's plain output structs, converted to DDS (RollRiskV1 and RollRiskV2,
-// PolarLookupV1, AlertV1, ServiceHealthV1) on publication. SI units and radians inside; angles
-// true, clockwise from north; roll is an amplitude. NaN marks a number as not available.
+// PolarLookupV1 and PolarLookupV2, AlertV1, ServiceHealthV1) on publication. SI units and radians
+// inside; angles true, clockwise from north; roll is an amplitude. NaN marks a number as not
+// available.
 #pragma once
 
 #include <cstdint>
@@ -141,6 +142,8 @@ struct PolarLookup {
   std::vector<PolarCell> cells;
   std::string database_name;
   std::uint64_t source_risk_evaluation_id = 0;
+  /// Why the database cells are flagged ("" = they are not), for PolarLookupV2.
+  std::string database_reason;
 };
 
 enum class AlertPriority { kEmergencyAlarm, kAlarm, kWarning, kCaution };

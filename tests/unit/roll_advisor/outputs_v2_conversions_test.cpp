@@ -7,7 +7,7 @@
 
 #include "roll_advisor_fakes.h"
 #include "sas/core/units.h"
-#include "sas/roll_advisor/roll_risk_v2_conversions.h"
+#include "sas/roll_advisor/outputs_v2_conversions.h"
 
 namespace {
 

@@ -1,4 +1,4 @@
-#include "sas/roll_advisor/roll_risk_v2_conversions.h"
+#include "sas/roll_advisor/outputs_v2_conversions.h"
 
 #include <algorithm>
 #include <cstddef>
@@ -139,6 +139,19 @@ RollRisk risk_from_dds(const sd::RollRiskV2& in) {
                                  a.exceedance_probability()});
   }
   return risk;
+}
+
+sd::PolarLookupV2 to_dds_v2(const PolarLookup& polar) {
+  sd::PolarLookupV2 out;
+  out.lookup(to_dds(polar));
+  out.database_reason(polar.database_reason);
+  return out;
+}
+
+PolarLookup polar_from_dds(const sd::PolarLookupV2& in) {
+  PolarLookup polar = polar_from_dds(in.lookup());
+  polar.database_reason = in.database_reason();
+  return polar;
 }
 
 }  // namespace sas::roll_advisor
