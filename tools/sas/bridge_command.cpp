@@ -115,7 +115,7 @@ std::optional<std::string> end_reason(const Options& o, Steady::time_point start
 // Writes the current polar; in the plain feed says so. False when there is none yet.
 bool export_polar(const Options& o, const bd::BridgeState& state, bool plain) {
   if (o.export_polar.empty() || !state.polar()) return false;
-  bd::write_polar_png(o.export_polar, *state.polar());
+  bd::write_polar_png(o.export_polar, *state.polar(), state.risk());
   if (plain) {
     print_line(bd::utc_time_text(state.polar()->stamp_ns) + " POLAR  written " + o.export_polar);
   }

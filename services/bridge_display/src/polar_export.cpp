@@ -81,7 +81,23 @@ io::PolarDatabase polar_database_from_lookup(const roll_advisor::PolarLookup& po
   return db;
 }
 
-void write_polar_png(const std::string& path, const roll_advisor::PolarLookup& polar) {
+std::vector<io::PolarPlotOptions::Marker> polar_markers(const roll_advisor::PolarLookup& polar,
+                                                        const roll_advisor::RollRisk& risk) {
+  const auto marker = [&](double heading_rad, double speed_m_s, const char* label) {
+    return io::PolarPlotOptions::Marker{
+        sas::rad_to_deg(sas::relative_wave_heading(heading_rad, polar.wave_direction_from_rad)),
+        sas::m_s_to_kn(speed_m_s), label};
+  };
+  std::vector<io::PolarPlotOptions::Marker> out{
+      marker(risk.condition.heading_rad, risk.condition.speed_m_s, "ship")};
+  if (risk.recommendation)
+    out.push_back(
+        marker(risk.recommendation->heading_rad, risk.recommendation->speed_m_s, "advised"));
+  return out;
+}
+
+void write_polar_png(const std::string& path, const roll_advisor::PolarLookup& polar,
+                     const std::optional<roll_advisor::RollRisk>& risk) {
   const io::PolarDatabase db = polar_database_from_lookup(polar);
   io::PolarPlotOptions options;
   options.title = io::polar_plot_title(db);
@@ -92,6 +108,7 @@ void write_polar_png(const std::string& path, const roll_advisor::PolarLookup& p
     options.contour = true;
     options.imo_overlay = true;
   }
+  if (risk) options.markers = polar_markers(polar, *risk);
   io::write_polar_plot_png(path, db.polars.front(), options);
 }
 

@@ -87,6 +87,33 @@ TEST(PolarExport, CellsWithoutDataStayNaNAndBadGridsAreNamed) {
   EXPECT_THROW(polar_database_from_lookup(polar), sas::InputError);
 }
 
+// Issue 22: the exported polar marks the ship and the advised track, at their headings relative
+// to the waves: with waves from 090, the ship steering 090 at 8 kn meets them head on (180 deg)
+// and the advice of 270 at 5 kn runs before them (0 deg).
+TEST(PolarExport, TheShipAndTheAdvisedTrackAreMarkedRelativeToTheWaves) {
+  const PolarLookup lookup = east_sea_polar();
+  roll_advisor::RollRisk risk;
+  risk.condition.heading_rad = sas::deg_to_rad(90.0);
+  risk.condition.speed_m_s = sas::kn_to_m_s(8.0);
+  std::vector<io::PolarPlotOptions::Marker> markers = polar_markers(lookup, risk);
+  ASSERT_EQ(markers.size(), 1U);  // no advice: the ship only
+  EXPECT_NEAR(markers[0].heading_deg, 180.0, 1e-9);
+  EXPECT_NEAR(markers[0].speed_kn, 8.0, 1e-9);
+  EXPECT_EQ(markers[0].label, "ship");
+  risk.recommendation =
+      roll_advisor::Recommendation{sas::deg_to_rad(270.0), sas::kn_to_m_s(5.0), 0.1};
+  markers = polar_markers(lookup, risk);
+  ASSERT_EQ(markers.size(), 2U);
+  EXPECT_NEAR(std::remainder(markers[1].heading_deg, 360.0), 0.0, 1e-9);
+  EXPECT_NEAR(markers[1].speed_kn, 5.0, 1e-9);
+  EXPECT_EQ(markers[1].label, "advised");
+  const fs::path path =
+      fs::temp_directory_path() / ("bridge_marked_" + std::to_string(::getpid()) + ".png");
+  write_polar_png(path.string(), lookup, risk);
+  EXPECT_TRUE(fs::exists(path));
+  fs::remove(path);
+}
+
 TEST(PolarExport, PngShowsTheHeadSeaCellAtTheTop) {
   const PolarLookup lookup = east_sea_polar();
   const fs::path path =

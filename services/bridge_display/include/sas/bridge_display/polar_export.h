@@ -4,9 +4,12 @@
 // mu = relative_wave_heading(h, waves from) and the columns are re-sorted by mu.
 #pragma once
 
+#include <optional>
 #include <string>
+#include <vector>
 
 #include "sas/io/polar_database.h"
+#include "sas/io/polar_plot.h"
 #include "sas/roll_advisor/outputs.h"
 
 namespace sas::bridge_display {
@@ -17,9 +20,16 @@ namespace sas::bridge_display {
 /// the lookup has no grid or its cell count is not speeds x headings, naming the counts.
 io::PolarDatabase polar_database_from_lookup(const roll_advisor::PolarLookup& polar);
 
+/// The ship's track of `risk` ("ship") and its recommendation ("advised"), when it has one, as
+/// markers at their headings relative to the lookup's wave direction and their speeds.
+std::vector<io::PolarPlotOptions::Marker> polar_markers(const roll_advisor::PolarLookup& polar,
+                                                        const roll_advisor::RollRisk& risk);
+
 /// Writes the lookup's polar diagram to `path` as PNG, with the threshold contour and the
-/// cells at or above the lookup's roll threshold hatched. Throws sas::InputError as
-/// polar_database_from_lookup or naming `path` when it cannot be written.
-void write_polar_png(const std::string& path, const roll_advisor::PolarLookup& polar);
+/// cells at or above the lookup's roll threshold hatched, and the ship and the advised track
+/// marked when `risk` is given. Throws sas::InputError as polar_database_from_lookup or naming
+/// `path` when it cannot be written.
+void write_polar_png(const std::string& path, const roll_advisor::PolarLookup& polar,
+                     const std::optional<roll_advisor::RollRisk>& risk = std::nullopt);
 
 }  // namespace sas::bridge_display
