@@ -153,7 +153,7 @@ double relative_difference(const std::vector<Matrix>& a, const std::vector<Matri
 // exciting force, upright and at 10 deg of heel, within 1e-4 of the largest. The tables are
 // about the body-frame origin on the equilibrium planes; G's height moves those only through the
 // free trim (G's horizontal lever x cos(trim) + z sin(trim)), by less than the key's 1 mm and
-// 1e-5 rad, which changed the tables by 2.6e-5 of the largest here: 400 times inside issue
+// 1e-5 rad, which changed the tables by 2.6e-5 of the largest here: 190 times inside issue
 // 20's 0.5 % accuracy bound on the database, and far inside strip theory's own 10-15 %.
 TEST(HydroCache, ALoadingThatDiffersOnlyInTheHeightOfGReusesTheTables) {
   const sas::hull::Vessel vessel =
