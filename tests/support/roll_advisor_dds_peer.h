@@ -103,6 +103,13 @@ class Peer {
   void send(sas::dds::LoadingConditionV1 sample) { loading_->write(&sample); }
   void send(sas::dds::AlertCommandV1 sample) { command_->write(&sample); }
 
+  /// The three inputs of an evaluation: the test loading, a spectrum of `hs_m` and a nav stream.
+  void send_inputs(TimeNs now, double hs_m, double heading_deg, double speed_kn) {
+    send(loading_sample(now));
+    send(spectrum_sample(now, hs_m));
+    stream_nav(heading_deg, speed_kn);
+  }
+
   /// Sends nav now and then again at about 20 Hz from every poll(), as a sensor stream does:
   /// a best-effort sample may be lost, a stream is not.
   void stream_nav(double heading_deg, double speed_kn) {

@@ -144,11 +144,7 @@ std::optional<std::size_t> requested_index(const Options& o, std::size_t chunks)
   if (o.index) {
     index = *o.index;
   } else {
-    for (const char* variable : {"SLURM_ARRAY_TASK_ID", "JOB_COMPLETION_INDEX"})
-      if (const char* value = std::getenv(variable); value && *value) {
-        index = std::atoll(value);
-        break;
-      }
+    index = scheduler_task_index();
     if (index < 0) return std::nullopt;  // every chunk, here
   }
   SAS_THROW_UNLESS(index >= 0 && static_cast<std::size_t>(index) < chunks,

@@ -135,11 +135,7 @@ std::size_t chunk_index(const ClusterOptions& o, std::size_t chunks) {
   if (o.index) {
     index = *o.index;
   } else {
-    for (const char* variable : {"SLURM_ARRAY_TASK_ID", "JOB_COMPLETION_INDEX"})
-      if (const char* value = std::getenv(variable); value && *value) {
-        index = std::atoll(value);
-        break;
-      }
+    index = scheduler_task_index();
     SAS_THROW_UNLESS(index >= 0,
                      "survey: --manifest needs --index (or $SLURM_ARRAY_TASK_ID or "
                      "$JOB_COMPLETION_INDEX)");
@@ -150,6 +146,12 @@ std::size_t chunk_index(const ClusterOptions& o, std::size_t chunks) {
 }
 
 }  // namespace survey_cluster
+
+long long scheduler_task_index() {
+  for (const char* variable : {"SLURM_ARRAY_TASK_ID", "JOB_COMPLETION_INDEX"})
+    if (const char* value = std::getenv(variable); value && *value) return std::atoll(value);
+  return -1;
+}
 
 CLI::App* add_cluster_options(CLI::App& survey, ClusterOptions& o) {
   survey.add_option("--write-manifest", o.write_manifest,

@@ -69,4 +69,8 @@ MergedSurvey merged_survey(const std::string& manifest_path);
 /// Whether each chunk of a manifest is finished (its chunk_<i>.csv exists).
 std::vector<bool> finished_chunks(const std::string& manifest_path);
 
+/// The task index a scheduler gives: $SLURM_ARRAY_TASK_ID (Slurm job array), else
+/// $JOB_COMPLETION_INDEX (Kubernetes Indexed Job); -1 when neither is set.
+long long scheduler_task_index();
+
 }  // namespace sas::cli

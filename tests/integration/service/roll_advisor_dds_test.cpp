@@ -70,9 +70,7 @@ TEST(RollAdvisorDds, InputsGiveRiskPolarAlertAndHealthAndCommandsReachTheAlertLo
   Peer peer(domain.domain_id());
   ASSERT_TRUE(eventually([&] { return peer.matched(); }));
 
-  peer.send(test::loading_sample(now()));
-  peer.send(test::spectrum_sample(now(), 5.0));
-  peer.stream_nav(45.0, 12.0);
+  peer.send_inputs(now(), 5.0, 45.0, 12.0);
   ASSERT_TRUE(eventually([&] {
     peer.poll();
     return !peer.risks.empty() && !peer.polars.empty() && !peer.alerts.empty();
@@ -126,9 +124,7 @@ TEST(RollAdvisorDds, TheStagesOfAnEvaluationArriveOnRiskV2) {
   service.evaluator.hold_alternatives = true;
   Peer peer(domain.domain_id());
   ASSERT_TRUE(eventually([&] { return peer.matched(); }));
-  peer.send(test::loading_sample(now()));
-  peer.send(test::spectrum_sample(now(), 5.0));
-  peer.stream_nav(45.0, 12.0);
+  peer.send_inputs(now(), 5.0, 45.0, 12.0);
   ASSERT_TRUE(eventually([&] {
     peer.poll();
     return !peer.risks_v2.empty() && peer.risks_v2.back().alternatives_evaluated() == 2;
