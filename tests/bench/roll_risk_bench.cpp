@@ -3,9 +3,12 @@
 // threads, from which the ensemble size that fits a 1 s and a 10 s budget on two cores
 // follows. A member's cost is the hull pressure model's force evaluation (4 per step: the
 // decay factors, the Smith sums and one clip per station) and the Smith-correction table
-// rows its roll reaches (integrated on first use for its own components).
+// rows its roll reaches (evaluated for its own components from the heading's shared series in
+// the wave number, integrated once per heading: the repeated member here finds them made).
 #include <benchmark/benchmark.h>
 
+#include <atomic>
+#include <optional>
 #include <thread>
 
 #include "sas/core/units.h"
@@ -84,5 +87,36 @@ void BM_RollRiskEnsembleOf4On2Threads(benchmark::State& state) {
       benchmark::Counter(4.0, benchmark::Counter::kIsIterationInvariantRate);
 }
 BENCHMARK(BM_RollRiskEnsembleOf4On2Threads)->Unit(benchmark::kMillisecond)->UseRealTime();
+
+// The current condition as default.pbtxt asks for it: 20 members of 600 s on two threads, on a
+// heading the ship has not assessed before (a new AssessedShip, so its Smith wave-number table
+// is integrated within the iteration, as after a course change) or has (arg 1: the table
+// kept from the last iteration, as for a new spectrum on a steady course).
+void BM_RollRiskCurrentCondition20MembersOn2Threads(benchmark::State& state) {
+  const bool warm = state.range(0) == 1;
+  const C11Risk& c = c11();
+  std::optional<risk::AssessedShip> ship;
+  ship.emplace(c.vessel, c.loading, c.vessel.loading("LC1"), c.db);
+  for (auto _ : state) {
+    if (!warm) {
+      state.PauseTiming();
+      ship.emplace(c.vessel, c.loading, c.vessel.loading("LC1"), c.db);
+      state.ResumeTiming();
+    }
+    const std::vector<risk::EnsembleJob> jobs =
+        risk::plan_ensemble(*ship, head_sea(), settings(20));
+    std::atomic<std::size_t> next{0};
+    auto work = [&] {
+      for (std::size_t i; (i = next.fetch_add(1)) < jobs.size();)
+        benchmark::DoNotOptimize(jobs[i].run());
+    };
+    std::jthread a(work), b(work);
+  }
+}
+BENCHMARK(BM_RollRiskCurrentCondition20MembersOn2Threads)
+    ->Arg(0)
+    ->Arg(1)
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
 
 }  // namespace

@@ -10,6 +10,7 @@
 #include "sas/core/vector_math.h"
 #include "sas/hull/section_clip.h"
 #include "sas/motion/simplified_section.h"
+#include "sas/motion/smith_wavenumber_table.h"
 #include "wet_contour_integrals.h"
 
 namespace sas::motion {
@@ -27,8 +28,13 @@ using wet_contour::WetEdge;
 
 HullPressureModel::HullPressureModel(const hull::Hull& hull, double draught, const Water& water,
                                      std::vector<EncounteredComponent> waves,
-                                     const HullPressureOptions& options)
-    : draught_(draught), water_(water), waves_(std::move(waves)), options_(options) {
+                                     const HullPressureOptions& options,
+                                     std::shared_ptr<const SmithWavenumberTable> wavenumber_table)
+    : draught_(draught),
+      water_(water),
+      waves_(std::move(waves)),
+      options_(options),
+      wavenumber_table_(std::move(wavenumber_table)) {
   SAS_THROW_UNLESS(std::isfinite(draught) && draught > 0.0,
                    "hull pressure model: draught must be > 0 m, got ", draught);
   SAS_THROW_UNLESS(std::isfinite(options.simplify_tolerance) && options.simplify_tolerance >= 0.0,
@@ -87,6 +93,27 @@ HullPressureModel::HullPressureModel(const hull::Hull& hull, double draught, con
   for (std::size_t h = 0; h < heel_count_; ++h) smith_->ready[h].store(false);
   smith_->exponential.assign(stations_.size(), std::vector<double>(heel_count_ * 6 * n_waves));
   smith_->polynomial.assign(stations_.size(), std::vector<double>(heel_count_ * 6));
+  if (wavenumber_table_) check_wavenumber_table();
+}
+
+void HullPressureModel::check_wavenumber_table() {
+  const SmithWavenumberTable& t = *wavenumber_table_;
+  SAS_THROW_UNLESS(t.draught() == draught_ && t.options() == options_ &&
+                       t.station_count() == stations_.size() && t.heel_count() == heel_count_,
+                   "hull pressure model: the Smith wave-number table was made for draught ",
+                   t.draught(), " m and ", t.station_count(), " stations, not ", draught_,
+                   " m and ", stations_.size());
+  // The band and heading within rounding of the wave numbers' own.
+  constexpr double kRounding = 1e-12;
+  for (std::size_t n = 0; n < waves_.size(); ++n) {
+    SAS_THROW_UNLESS(k_[n] >= t.k_min() * (1.0 - kRounding) &&
+                         k_[n] <= t.k_max() * (1.0 + kRounding) &&
+                         std::abs(k_sin_mu_[n] - k_[n] * t.sin_heading()) <= kRounding * k_[n],
+                     "hull pressure model: wave component ", n, " (k ", k_[n], " rad/m, k sin mu ",
+                     k_sin_mu_[n], ") is outside the Smith wave-number table's band ", t.k_min(),
+                     "..", t.k_max(), " rad/m or heading (sin mu ", t.sin_heading(), ")");
+  }
+  wavenumber_basis_ = t.basis(k_);
 }
 
 void HullPressureModel::ensure_smith_row(std::size_t h) const {
@@ -101,7 +128,11 @@ void HullPressureModel::ensure_smith_row(std::size_t h) const {
   ExponentialIntegrals exponential(k_, k_sin_mu_);
   for (std::size_t i = 0; i < stations_.size(); ++i) {
     wet_edges(stations_[i].section.section(), draught_, heel, edges);
-    exponential.integrate(edges, &smith_->exponential[i][h * 6 * n_waves]);
+    double* row = &smith_->exponential[i][h * 6 * n_waves];
+    if (wavenumber_table_)
+      wavenumber_table_->evaluate(h, i, wavenumber_basis_, n_waves, row);
+    else
+      exponential.integrate(edges, row);
     const auto p = polynomial_integrals(edges);
     std::copy(p.begin(), p.end(),
               smith_->polynomial[i].begin() + static_cast<std::ptrdiff_t>(h * 6));
@@ -177,19 +208,23 @@ Vector6d HullPressureModel::evaluate(const Vector6d& eta,
         if (!with_smith) continue;
         for (std::size_t j = 0; j < count; ++j) depth_exponent[j] = k_[start + j] * lift;
         exponentials({depth_exponent, count}, decay);
+        for (std::size_t j = 0; j < count; ++j) {
+          qr[j] *= decay[j];
+          qi[j] *= decay[j];
+        }
         for (std::size_t m = 0; m < 3; ++m) {
-          // Re{q decay e}, e interpolated in heel.
+          // Re{q decay e} on both heel rows, interpolated after the sums (fewer operations
+          // per component than interpolating e first).
           const double* ar = e0 + m * n_waves + start;
           const double* ai = e0 + (3 + m) * n_waves + start;
           const double* br = e1 + m * n_waves + start;
           const double* bi = e1 + (3 + m) * n_waves + start;
-          double sum = 0.0;
+          double sum0 = 0.0, sum1 = 0.0;
           for (std::size_t j = 0; j < count; ++j) {
-            const double er = ar[j] + hf * (br[j] - ar[j]);
-            const double ei = ai[j] + hf * (bi[j] - ai[j]);
-            sum += decay[j] * (qr[j] * er - qi[j] * ei);
+            sum0 += qr[j] * ar[j] - qi[j] * ai[j];
+            sum1 += qr[j] * br[j] - qi[j] * bi[j];
           }
-          smith[m] += sum;
+          smith[m] += sum0 + hf * (sum1 - sum0);
         }
       }
       if (with_smith) {

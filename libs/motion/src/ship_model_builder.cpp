@@ -182,7 +182,8 @@ ShipModel build_ship_model(const hull::Vessel& vessel, const hull::ResolvedLoadi
     check_shared_pressure(*pressure, vessel, draught, waves, options.pressure);
   else
     pressure = std::make_shared<const HullPressureModel>(vessel.hull, draught, vessel.water,
-                                                         std::move(waves), options.pressure);
+                                                         std::move(waves), options.pressure,
+                                                         options.smith_wavenumber_table);
   std::vector<Vector6cd> linear = pressure->linear_excitation();
   if (options.diffraction && db.includes_diffraction) {
     // The database's amplitudes are per unit wave amplitude in the e^{+i w_e t} convention

@@ -24,4 +24,11 @@ AssessedShip::AssessedShip(const hull::Vessel& vessel, const hull::ResolvedLoadi
   max_speed_ = db.grid.speeds.back();
 }
 
+std::shared_ptr<const motion::SmithWavenumberTable> AssessedShip::smith_wavenumber_table(
+    double sin_heading, double k_min, double k_max,
+    const motion::HullPressureOptions& options) const {
+  return smith_tables_->get(vessel_->hull, loading_->upright.plane.draught_at_midship(),
+                            sin_heading, k_min, k_max, options);
+}
+
 }  // namespace sas::risk

@@ -9,6 +9,7 @@
 #include "sas/motion/simulation.h"
 #include "sas/motion/vessel_roll_damping.h"
 #include "sas/waves/directional_spectrum.h"
+#include "sas/waves/dispersion.h"
 #include "sas/waves/random_stream.h"
 #include "sas/waves/short_crested_realisation.h"
 #include "sas/waves/wave_components.h"
@@ -141,6 +142,13 @@ std::optional<MemberResult> EnsembleJob::run(std::stop_token stop) const {
   model_options.viscous = e.viscous;
   model_options.ramp_duration = s.ramp_duration;
   model_options.pressure.table_heel_step = s.smith_table_heel_step;
+  if (s.share_smith_tables && !e.directional) {
+    // Every component of a long-crested sea meets the ship at the same relative heading.
+    const double mu = motion::encountered_components(sea).front().heading;
+    model_options.smith_wavenumber_table = ship.smith_wavenumber_table(
+        std::sin(mu), waves::wave_number(kOmegaMin, vessel.water.gravity),
+        waves::wave_number(kOmegaMax, vessel.water.gravity), model_options.pressure);
+  }
   // A main component met at (almost) zero encounter frequency gives no radiation frequency:
   // take the coefficients at the natural roll frequency then (as sas simulate does).
   std::size_t strongest = 0;

@@ -52,6 +52,8 @@ using Vector6cd = Eigen::Matrix<std::complex<double>, 6, 1>;
 
 enum class FroudeKrylovModel { kNonlinear, kLinear };
 
+class SmithWavenumberTable;
+
 struct HullPressureOptions {
   FroudeKrylovModel froude_krylov = FroudeKrylovModel::kNonlinear;
   /// false drops the Smith correction: the pressure is hydrostatic below the local surface,
@@ -69,9 +71,13 @@ class HullPressureModel {
  public:
   /// `draught` [m] is the calm waterline's height above the baseline at O (the body frame's
   /// origin). Throws sas::InputError on a bad draught, table step or a hull with no wetted
-  /// station.
+  /// station. With `wavenumber_table` (sas/motion/smith_wavenumber_table.h) the Smith table's
+  /// rows come from its series rather than from integrals of these components' own; it must be
+  /// made for this hull, draught and options, and the waves' relative heading and band, else
+  /// sas::InputError.
   HullPressureModel(const hull::Hull& hull, double draught, const Water& water,
-                    std::vector<EncounteredComponent> waves, const HullPressureOptions& options);
+                    std::vector<EncounteredComponent> waves, const HullPressureOptions& options,
+                    std::shared_ptr<const SmithWavenumberTable> wavenumber_table = nullptr);
 
   std::size_t component_count() const { return waves_.size(); }
   /// The calm waterline's height above the baseline at O [m].
@@ -136,11 +142,15 @@ class HullPressureModel {
   };
   // Makes heel row h of the Smith table ready.
   void ensure_smith_row(std::size_t h) const;
+  // Throws unless wavenumber_table_ fits these stations and waves; computes its basis.
+  void check_wavenumber_table();
 
   std::vector<Station> stations_;
   std::vector<double> k_, k_cos_mu_, k_sin_mu_;  // [n]
   std::size_t heel_count_ = 0;
   std::shared_ptr<SmithTable> smith_;
+  std::shared_ptr<const SmithWavenumberTable> wavenumber_table_;
+  std::vector<double> wavenumber_basis_;  // SmithWavenumberTable::basis() of k_
 };
 
 }  // namespace sas::motion

@@ -10,6 +10,7 @@
 #include "sas/hull/vessel.h"
 #include "sas/motion/radiation_frequencies.h"
 #include "sas/motion/ship_model.h"
+#include "sas/motion/smith_wavenumber_table.h"
 #include "sas/strip/hydro_database.h"
 #include "sas/waves/wave_field.h"
 
@@ -56,6 +57,10 @@ struct ShipModelOptions {
   /// survey share it (its Smith tables are most of an irregular model's set-up). Checked
   /// against the sea's components, the draught, the water and the options.
   std::shared_ptr<const HullPressureModel> shared_pressure;
+  /// The Smith integrals as series in the wave number for this sea's relative heading
+  /// (smith_wavenumber_table.h), shared by the realisations of one long-crested sea: the
+  /// members of an ensemble. Checked against the sea's components, draught and options.
+  std::shared_ptr<const SmithWavenumberTable> smith_wavenumber_table;
 };
 
 /// The hydrostatic and Froude-Krylov model of the vessel in the loading's upright condition in

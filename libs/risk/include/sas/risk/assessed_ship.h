@@ -1,10 +1,14 @@
 // The ship whose roll risk is assessed: a vessel in one loading condition with its
 // hydrodynamic database, and what every assessment of it needs, computed once. Immutable after
-// construction, so any number of ensemble members on any threads read one AssessedShip.
+// construction (its Smith-table cache apart, which is thread-safe), so any number of ensemble
+// members on any threads read one AssessedShip.
 #pragma once
+
+#include <memory>
 
 #include "sas/hull/loading.h"
 #include "sas/hull/vessel.h"
+#include "sas/risk/smith_table_cache.h"
 #include "sas/strip/hydro_database.h"
 
 namespace sas::risk {
@@ -34,6 +38,13 @@ class AssessedShip {
   double min_speed() const { return min_speed_; }
   double max_speed() const { return max_speed_; }
 
+  /// The Smith wave-number table for long-crested waves at a relative heading of sine
+  /// `sin_heading` over [k_min, k_max] [rad/m] at this loading's draught (smith_table_cache.h):
+  /// shared by every member and alternative on that heading. Thread-safe.
+  std::shared_ptr<const motion::SmithWavenumberTable> smith_wavenumber_table(
+      double sin_heading, double k_min, double k_max,
+      const motion::HullPressureOptions& options) const;
+
  private:
   const hull::Vessel* vessel_;
   const hull::ResolvedLoading* loading_;
@@ -43,6 +54,7 @@ class AssessedShip {
   double natural_roll_period_ = 0.0;
   double capsize_roll_ = 0.0;
   double min_speed_ = 0.0, max_speed_ = 0.0;
+  std::shared_ptr<SmithTableCache> smith_tables_ = std::make_shared<SmithTableCache>();
 };
 
 }  // namespace sas::risk

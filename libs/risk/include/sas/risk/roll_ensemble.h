@@ -56,6 +56,10 @@ struct EnsembleSettings {
   /// the rows its roll reaches is a fifth of a member's cost (each member has its own wave
   /// components) and grows as 1 / step: 0.1 rad halves it against the simulator's 0.05.
   double smith_table_heel_step = 0.1;
+  /// In long-crested seas, the members' Smith tables come from one series in the wave number
+  /// per relative heading (AssessedShip::smith_wavenumber_table), equal to the members' own
+  /// integrals to rounding; false integrates each member's own.
+  bool share_smith_tables = true;
   /// Throws sas::InputError naming the field and the value.
   void validate() const;
 };
