@@ -46,7 +46,7 @@ sas_add_test_dir(test_recording unit/recording unit sas::recording sas::proto)
 sas_add_test_dir(test_calibration unit/calibration unit sas::calibration)
 sas_add_test_dir(test_monitor unit/monitor unit sas::monitor)
 sas_add_test_dir(test_voyage_tools unit/voyage_tools unit sas::voyage_tools sas::parametric)
-sas_add_test_dir(test_voyage_integration integration/voyage integration sas::voyage_tools
+sas_add_test_dir(test_voyage_integration integration/voyage integration sas::voyage_tools sas::bridge_link
                  sas::roll_advisor sas::dds_common sas::recording)
 sas_add_test_dir(test_bridge unit/bridge unit sas::bridge_display PkgConfig::CAIRO)
 # The bridge web display's page state and its HTTP + WebSocket server (Boost.Beast, headers).

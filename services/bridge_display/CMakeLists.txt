@@ -13,7 +13,7 @@ target_link_libraries(sas_bridge_display PUBLIC sas::io sas::core sas::monitor P
 
 # sas::bridge_link: the DDS side (readers of the service's outputs, writer of alert commands),
 # converting with the service's own conversions.
-add_library(sas_bridge_link src/bridge_link.cpp)
+add_library(sas_bridge_link src/bridge_link.cpp src/command_clock.cpp)
 add_library(sas::bridge_link ALIAS sas_bridge_link)
 target_link_libraries(sas_bridge_link PUBLIC sas::bridge_display sas::roll_advisor sas::dds_common
                                       PRIVATE sas::dds_types sas_warnings)

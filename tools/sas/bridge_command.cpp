@@ -24,6 +24,7 @@
 #include "sas/bridge_display/bridge_lines.h"
 #include "sas/bridge_display/bridge_link.h"
 #include "sas/bridge_display/bridge_screen.h"
+#include "sas/bridge_display/command_clock.h"
 #include "sas/bridge_display/polar_export.h"
 #include "sas/core/check.h"
 #include "sas/roll_advisor/clock.h"
@@ -89,6 +90,8 @@ void validate(const Options& o) {
           (o.export_polar.size() > 4 && o.export_polar.substr(o.export_polar.size() - 4) == ".png"),
       "bridge: --export-polar must name a .png file, got \"", o.export_polar, "\"");
   SAS_THROW_UNLESS(!o.source.empty(), "bridge: --source must not be empty");
+  SAS_THROW_UNLESS(o.web_options.clock == "system" || o.web_options.clock == "dds",
+                   "bridge: --clock must be system or dds, got \"", o.web_options.clock, "\"");
 }
 
 void print_line(const std::string& line) {
@@ -159,12 +162,13 @@ void run_plain(const Options& o) {
 }
 
 // Sends `type` for the selected alert; returns the status line.
-std::string command_selected(bd::BridgeLink& link, const bd::BridgeState& state,
-                             roll_advisor::AlertCommandType type, const std::string& source) {
+std::string command_selected(bd::BridgeLink& link, const bd::CommandClock& clock,
+                             const bd::BridgeState& state, roll_advisor::AlertCommandType type,
+                             const std::string& source) {
   const char* verb =
       type == roll_advisor::AlertCommandType::kAcknowledge ? "acknowledge" : "silence";
   const std::optional<roll_advisor::AlertCommand> command =
-      state.command_for_selected(type, roll_advisor::SystemClock().now(), source);
+      state.command_for_selected(type, clock.now(), source);
   if (!command) return std::string("no active alert to ") + verb;
   const bool sent = link.send(*command);
   return std::string(verb) + (sent ? " sent for alert " : " NOT sent (DDS refused) for alert ") +
@@ -177,6 +181,7 @@ void run_interactive(const Options& o) {
   StopSignals signals;
   bd::BridgeLink link(o.domain, transport_of(o.transport), "sas_bridge",
                       [&](const bd::ReceivedMessage& message) { inbox.push(message); });
+  const bd::CommandClock clock(link, o.web_options.clock == "dds");
   RawTerminal terminal;
   const bool colour =
       !o.no_colour && std::getenv("TERM") != nullptr && std::string(std::getenv("TERM")) != "dumb";
@@ -196,13 +201,13 @@ void run_interactive(const Options& o) {
         dirty = true;
         break;
       case BridgeKey::kAcknowledge:
-        status = command_selected(link, feed.state(), roll_advisor::AlertCommandType::kAcknowledge,
-                                  o.source);
+        status = command_selected(link, clock, feed.state(),
+                                  roll_advisor::AlertCommandType::kAcknowledge, o.source);
         dirty = true;
         break;
       case BridgeKey::kSilence:
-        status = command_selected(link, feed.state(), roll_advisor::AlertCommandType::kSilence,
-                                  o.source);
+        status = command_selected(link, clock, feed.state(),
+                                  roll_advisor::AlertCommandType::kSilence, o.source);
         dirty = true;
         break;
       case BridgeKey::kExport:
@@ -267,7 +272,7 @@ void register_bridge(CLI::App& app) {
   command->add_option("--page-dir", options->web_options.page_dir,
                       "with --web: folder of the page's files (default: services/bridge_web/web)");
   command->add_option("--clock", options->web_options.clock,
-                      "with --web: system | dds (stamp commands with a replay's rt/sys/clock)");
+                      "system | dds (stamp alert commands with a replay's rt/sys/clock)");
   command->add_option("--security-pki", options->web_options.security_pki,
                       "with --web: DDS Security as the bridge workstation (a make_pki.sh folder)");
   command->callback([options] {

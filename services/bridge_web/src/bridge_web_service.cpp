@@ -22,7 +22,7 @@ BridgeWebService::BridgeWebService(BridgeWebOptions options)
       options.domain_id, options.transport, "sas_bridge_web",
       [this](const bd::ReceivedMessage& received) { on_message(received); },
       std::function<ra::TimeNs()>{}, options.security);
-  if (options.clock_from_dds) dds_clock_ = std::make_unique<ra::DdsClock>(link_->participant());
+  command_clock_ = std::make_unique<bd::CommandClock>(*link_, options.clock_from_dds);
   auto server = std::make_unique<WebServer>(
       options.server,
       [this] {
@@ -44,7 +44,7 @@ BridgeWebService::~BridgeWebService() {
     server = std::move(server_);
   }
   server.reset();
-  dds_clock_.reset();
+  command_clock_.reset();
   link_.reset();
 }
 
@@ -60,18 +60,13 @@ std::string BridgeWebService::on_client_text(const std::string& text) {
   CommandDecision decision;
   {
     std::lock_guard lock(mutex_);
-    decision = page_.command(text, command_time());
+    decision = page_.command(text, command_clock_->now());
   }
   // Written outside the lock: a DDS call under it could wait for a Fast DDS lock that a
   // listener holds while it waits for ours. link_ outlives the server's thread.
   bool sent = false;
   if (const auto* command = std::get_if<ra::AlertCommand>(&decision)) sent = link_->send(*command);
   return BridgePage::command_result(decision, sent);
-}
-
-ra::TimeNs BridgeWebService::command_time() const {
-  if (dds_clock_ && dds_clock_->messages() > 0) return dds_clock_->now();
-  return ra::SystemClock().now();
 }
 
 void BridgeWebService::publish_status() {

@@ -13,6 +13,7 @@
 #include <string>
 
 #include "sas/bridge_display/bridge_link.h"
+#include "sas/bridge_display/command_clock.h"
 #include "sas/bridge_web/bridge_page.h"
 #include "sas/bridge_web/web_server.h"
 #include "sas/dds_common/participant_factory.h"
@@ -58,8 +59,6 @@ class BridgeWebService {
  private:
   void on_message(const bridge_display::ReceivedMessage& received);
   std::string on_client_text(const std::string& text);
-  /// When commands are stamped: the replay's simulated time once one came, else the system's.
-  roll_advisor::TimeNs command_time() const;
 
   // Lock order: mutex_ is never held while calling into DDS (matched(), send()), because DDS
   // listener threads take it under Fast DDS's own locks.
@@ -67,8 +66,8 @@ class BridgeWebService {
   BridgePage page_;
   std::atomic<bool> matched_{false};  // the link's matched(), as of the last heartbeat
   std::unique_ptr<bridge_display::BridgeLink> link_;
-  std::unique_ptr<roll_advisor::DdsClock> dds_clock_;  // on link_'s participant
-  std::unique_ptr<WebServer> server_;                  // set after link_, gone before it
+  std::unique_ptr<bridge_display::CommandClock> command_clock_;  // on link_'s participant
+  std::unique_ptr<WebServer> server_;                            // set after link_, gone before it
 };
 
 }  // namespace sas::bridge_web
