@@ -6,7 +6,8 @@ add_library(sas_roll_advisor src/clock.cpp src/inputs.cpp src/conversions.cpp
                              src/dds_node.cpp src/durable_state.cpp
                              src/durable_state_recorder.cpp src/roll_advisor_restore.cpp
                              src/attitude_monitor.cpp src/outputs_v2_conversions.cpp
-                             src/roll_offset_watch.cpp)
+                             src/roll_offset_watch.cpp src/alert_stations.cpp
+                             src/participant_directory.cpp)
 add_library(sas::roll_advisor ALIAS sas_roll_advisor)
 target_include_directories(sas_roll_advisor PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(sas_roll_advisor PUBLIC sas::dds_types sas::dds_common sas::core sas::monitor

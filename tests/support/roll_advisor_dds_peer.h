@@ -55,8 +55,9 @@ inline bool eventually(const std::function<bool()>& condition,
 /// The bridge / sensor side of the service.
 class Peer {
  public:
-  explicit Peer(std::uint32_t domain_id, dc::Transport transport = dc::Transport::kSharedMemory)
-      : participant_(dc::make_participant(domain_id, transport, "test_peer")) {
+  explicit Peer(std::uint32_t domain_id, dc::Transport transport = dc::Transport::kSharedMemory,
+                const std::string& participant_name = "test_peer")
+      : participant_(dc::make_participant(domain_id, transport, participant_name)) {
     publisher_ = participant_->create_publisher(fdds::PUBLISHER_QOS_DEFAULT);
     subscriber_ = participant_->create_subscriber(fdds::SUBSCRIBER_QOS_DEFAULT);
     // The nav writer offers a deadline shorter than the one the service requests.

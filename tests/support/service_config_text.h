@@ -16,6 +16,7 @@ struct ProcessTestConfig {
   double spectrum_stale_s = 600.0;
   unsigned worker_threads = 1;
   double health_period_s = 0.2;
+  std::string dds_extra = "";  // more of dds { ... } (its security block)
 };
 
 inline std::string service_config_text(const ProcessTestConfig& c) {
@@ -23,7 +24,8 @@ inline std::string service_config_text(const ProcessTestConfig& c) {
   out << "schema_version: 1\nservice_name: \"roll_advisor\"\n"
       << "vessel_path: \"" << SAS_SOURCE_DIR << "/config/vessels/c11\"\n"
       << "initial_loading_condition: \"LC1\"\n"
-      << "dds { domain_id: 0 transport: " << c.transport << " nav_deadline_s: 1 }\n"
+      << "dds { domain_id: 0 transport: " << c.transport << " nav_deadline_s: 1 " << c.dds_extra
+      << " }\n"
       << "risk { " << c.risk << " }\n"
       << "staleness { nav_s: " << c.nav_stale_s << " wave_spectrum_s: " << c.spectrum_stale_s
       << " loading_s: 86400 max_future_s: 2 }\n"

@@ -26,6 +26,7 @@
 #include "loading_conditionPubSubTypes.h"
 #include "nav_statePubSubTypes.h"
 #include "parametric_roll_detectionPubSubTypes.h"
+#include "participant_directory.h"
 #include "polar_lookupPubSubTypes.h"
 #include "roll_riskPubSubTypes.h"
 #include "sas/dds_common/security_events.h"
@@ -74,10 +75,39 @@ class ForwardingListener final : public fdds::DataReaderListener {
   std::function<void()> on_deadline_;
 };
 
-// Remote participants DDS Security refused, handed to the advisor once attached (before it,
+// Takes the alert commands, each with the participant whose writer sent it.
+class CommandListener final : public fdds::DataReaderListener {
+ public:
+  using Handler = std::function<void(const sas::dds::AlertCommandV1&, const CommandSender&)>;
+  CommandListener(const ParticipantDirectory& directory, Handler on_command)
+      : directory_(directory), on_command_(std::move(on_command)) {}
+
+  void on_data_available(fdds::DataReader* reader) override {
+    fdds::SampleInfo info;
+    while (reader->take_next_sample(&sample_, &info) == ReturnCode_t::RETCODE_OK) {
+      if (info.valid_data)
+        on_command_(sample_, directory_.sender_of(info.sample_identity.writer_guid().guidPrefix));
+    }
+  }
+
+ private:
+  const ParticipantDirectory& directory_;
+  sas::dds::AlertCommandV1 sample_;
+  Handler on_command_;
+};
+
+// The participant's listener: the remote participants discovery tells of (who sent an alert
+// command), and those DDS Security refused, handed to the advisor once attached (before it,
 // kept and handed on at attach).
 class SecurityListener final : public fdds::DomainParticipantListener {
  public:
+  void on_participant_discovery(
+      fdds::DomainParticipant* /*participant*/,
+      eprosima::fastrtps::rtps::ParticipantDiscoveryInfo&& info) override {
+    directory.on_discovery(info);
+  }
+  ParticipantDirectory directory;
+
 #if HAVE_SECURITY
   void onParticipantAuthentication(
       fdds::DomainParticipant* /*participant*/,
@@ -142,7 +172,7 @@ struct DdsNode::Impl {
   std::unique_ptr<ForwardingListener<sas::dds::AttitudeV1>> attitude_listener;
   std::unique_ptr<ForwardingListener<sas::dds::WaveSpectrumV1>> spectrum_listener;
   std::unique_ptr<ForwardingListener<sas::dds::LoadingConditionV1>> loading_listener;
-  std::unique_ptr<ForwardingListener<sas::dds::AlertCommandV1>> command_listener;
+  std::unique_ptr<CommandListener> command_listener;
 };
 
 namespace {
@@ -189,7 +219,8 @@ DdsNode::DdsNode(const DdsNodeOptions& options) : impl_(std::make_unique<Impl>()
                      : dds_common::make_participant_from_profile(
                            options.domain_id, options.participant_profile, options.security);
   fdds::DomainParticipant& participant = *participant_;
-  // Refused peers reach health (only DDS Security calls it; no status of the mask is needed).
+  // Discovered peers (the senders of alert commands) and refused ones (only DDS Security calls
+  // that); no status of the mask is needed.
   participant.set_listener(&impl_->security_listener, fdds::StatusMask::none());
   if (options.security) {
     impl_->security_events = dds_common::subscribe_security_events([this](const std::string& text) {
@@ -277,9 +308,11 @@ void DdsNode::attach(RollAdvisor& advisor) {
   impl.loading_listener = std::make_unique<ForwardingListener<sas::dds::LoadingConditionV1>>(
       [&advisor](const sas::dds::LoadingConditionV1& sample) { advisor.on_loading(sample); },
       nullptr);
-  impl.command_listener = std::make_unique<ForwardingListener<sas::dds::AlertCommandV1>>(
-      [&advisor](const sas::dds::AlertCommandV1& sample) { advisor.on_alert_command(sample); },
-      nullptr);
+  impl.command_listener = std::make_unique<CommandListener>(
+      impl.security_listener.directory,
+      [&advisor](const sas::dds::AlertCommandV1& sample, const CommandSender& sender) {
+        advisor.on_alert_command(sample, sender);
+      });
   fdds::Subscriber& subscriber = *impl.subscriber;
   impl.nav_reader = make_reader(subscriber, impl.nav_topic, TopicClass::kSensorStream,
                                 impl.nav_deadline_s, impl.nav_listener.get());

@@ -58,6 +58,8 @@ RollAdvisorSettings settings_from(const ServiceConfig& config) {
   settings.evaluation_budget_s = config.evaluation_budget_s;
   settings.initial_loading = config.initial_loading;
   for (int i = 0; i < kInputCount; ++i) settings.flood_rate_hz[i] = config.flood_rate_hz[i];
+  settings.alert_stations = config.alert_stations;
+  settings.stations_by_certificate = config.security.has_value();
   return settings;
 }
 
@@ -191,7 +193,8 @@ void RollAdvisor::on_evaluator_ready() {
   if (!stopped_) trigger_locked(true, now);
 }
 
-void RollAdvisor::on_alert_command(const sas::dds::AlertCommandV1& sample) {
+void RollAdvisor::on_alert_command(const sas::dds::AlertCommandV1& sample,
+                                   const CommandSender& sender) {
   Converted<AlertCommand> converted = from_dds(sample);
   const TimeNs now = clock_.now();
   {
@@ -205,6 +208,12 @@ void RollAdvisor::on_alert_command(const sas::dds::AlertCommandV1& sample) {
                               settings_.staleness.nav_s, settings_.staleness.max_future_s);
           !stale.empty()) {
         converted.rejection = std::move(stale);
+        converted.value.reset();
+      } else if (std::string unbound =
+                     station_refusal(settings_.alert_stations, settings_.stations_by_certificate,
+                                     sender, converted.value->source);
+                 !unbound.empty()) {
+        converted.rejection = std::move(unbound);
         converted.value.reset();
       } else if (std::string refusal = command_rate_refusal_locked(converted.value->source, now);
                  !refusal.empty()) {

@@ -176,6 +176,32 @@ void parse_alerts(const config_pb::RollAdvisorConfig& message, const std::string
                alerts.assessments_to_lower(), 1, 20, ""));
 }
 
+// alert_stations: each a named participant with at least one source, no two with one name.
+void parse_alert_stations(const config_pb::RollAdvisorConfig& message, const std::string& origin,
+                          ServiceConfig& config) {
+  for (int i = 0; i < message.alert_stations_size(); ++i) {
+    const config_pb::AlertStationConfig& in = message.alert_stations(i);
+    const std::string field = "alert_stations[" + std::to_string(i) + "]";
+    SAS_THROW_UNLESS(!in.participant().empty(), origin, ": ", field,
+                     ".participant must not be empty");
+    SAS_THROW_UNLESS(in.sources_size() > 0, origin, ": ", field, " (\"", in.participant(),
+                     "\") needs at least one source");
+    AlertStation out{in.participant(), {}};
+    for (const std::string& source : in.sources()) {
+      const std::size_t star = source.find('*');
+      SAS_THROW_UNLESS(!source.empty() && source != "*" &&
+                           (star == std::string::npos || star == source.size() - 1),
+                       origin, ": ", field, ".sources: \"", source,
+                       "\" must be a name, or a prefix ending in '*'");
+      out.sources.push_back(source);
+    }
+    for (const AlertStation& earlier : config.alert_stations)
+      SAS_THROW_UNLESS(earlier.participant != out.participant, origin, ": ", field,
+                       ".participant \"", out.participant, "\" is listed twice");
+    config.alert_stations.push_back(std::move(out));
+  }
+}
+
 // dds.security: every credential file named and present (deploy/dds/security/).
 void parse_security(const config_pb::DdsConfig& dds, const std::string& origin,
                     const fs::path& base_dir, ServiceConfig& config) {
@@ -375,6 +401,7 @@ ServiceConfig parse_service_config(const std::string& text, const std::string& o
   parse_hydro_cache(message, origin, base_dir, config);
   parse_polar(message, origin, config);
   parse_alerts(message, origin, config);
+  parse_alert_stations(message, origin, config);
   parse_security(dds, origin, base_dir, config);
   parse_durable_state(message, origin, base_dir, config);
   parse_flood(message, origin, config);

@@ -30,7 +30,9 @@ using test::Peer;
 
 // The service with the fake evaluator, on the real clock, wired to DDS as main() does.
 struct Service {
-  explicit Service(std::uint32_t domain_id) : node(options(domain_id)) {
+  explicit Service(std::uint32_t domain_id, std::vector<AlertStation> stations = {})
+      : node(options(domain_id)),
+        advisor(settings(std::move(stations)), clock, evaluator, node, node, &alert_logic) {
     node.attach(advisor);
     advisor.start();
   }
@@ -46,8 +48,9 @@ struct Service {
     options.nav_deadline_s = kNavDeadlineS;
     return options;
   }
-  static RollAdvisorSettings settings() {
+  static RollAdvisorSettings settings(std::vector<AlertStation> stations) {
     RollAdvisorSettings settings;
+    settings.alert_stations = std::move(stations);
     settings.service_name = "roll_advisor_under_test";
     settings.risk.roll_thresholds_rad = {sas::deg_to_rad(15.0), sas::deg_to_rad(25.0)};
     settings.risk.ensemble_size = 4;
@@ -58,7 +61,7 @@ struct Service {
   test::FakeEvaluator evaluator;
   test::FakeAlertLogic alert_logic;
   DdsNode node;
-  RollAdvisor advisor{settings(), clock, evaluator, node, node, &alert_logic};
+  RollAdvisor advisor;
 };
 
 TimeNs now() { return SystemClock().now(); }
@@ -111,6 +114,53 @@ TEST(RollAdvisorDds, InputsGiveRiskPolarAlertAndHealthAndCommandsReachTheAlertLo
   EXPECT_GE(health.evaluations_completed(), 1U);
   ASSERT_NE(find_input(health, "rt/bam/alert_commands"), nullptr);
   EXPECT_EQ(find_input(health, "rt/bam/alert_commands")->accepted(), 1U);
+}
+
+sas::dds::AlertCommandV1 acknowledgement(std::uint32_t id, const std::string& source) {
+  sas::dds::AlertCommandV1 command;
+  command.stamp_utc_ns(static_cast<unsigned long long>(now()));
+  command.command(sas::dds::ALERT_COMMAND_ACKNOWLEDGE);
+  command.id(id);
+  command.instance(1);
+  command.source(source);
+  return command;
+}
+
+// Issue 25 item 1: with alert stations configured, a command counts only from a station's
+// participant and with a source of its own; the refusals are named in health.
+TEST(RollAdvisorDds, AlertCommandsAreBoundToTheParticipantThatSentThem) {
+  dc::DomainIdLock domain;
+  Service service(domain.domain_id(), {{"bridge_ws", {"bridge-ws1"}}});
+  Peer neighbour(domain.domain_id());  // "test_peer"
+  Peer bridge(domain.domain_id(), dc::Transport::kSharedMemory, "bridge_ws");
+  ASSERT_TRUE(eventually([&] { return neighbour.matched() && bridge.matched(); }));
+  bridge.send_inputs(now(), 5.0, 45.0, 12.0);
+  ASSERT_TRUE(eventually([&] {
+    bridge.poll();
+    return !bridge.alerts.empty();
+  }));
+  ASSERT_EQ(bridge.alerts.back().state(), sas::dds::ALERT_STATE_ACTIVE_UNACKNOWLEDGED);
+  const auto rejection_says = [&](const std::string& text) {
+    return eventually([&] {
+      bridge.poll();
+      if (bridge.healths.empty()) return false;
+      const auto* input = find_input(bridge.healths.back(), "rt/bam/alert_commands");
+      return input != nullptr && input->last_rejection().find(text) != std::string::npos;
+    });
+  };
+  // The neighbour claims the bridge's source; the bridge claims another station's.
+  neighbour.send(acknowledgement(3100, "bridge-ws1"));
+  EXPECT_TRUE(rejection_says("participant \"test_peer\" refused: not an alert station"));
+  bridge.send(acknowledgement(3100, "bridge-ws2"));
+  EXPECT_TRUE(rejection_says("may not claim source \"bridge-ws2\""));
+  std::this_thread::sleep_for(300ms);
+  bridge.poll();
+  EXPECT_EQ(bridge.alerts.back().state(), sas::dds::ALERT_STATE_ACTIVE_UNACKNOWLEDGED);
+  bridge.send(acknowledgement(3100, "bridge-ws1"));
+  EXPECT_TRUE(eventually([&] {
+    bridge.poll();
+    return bridge.alerts.back().state() == sas::dds::ALERT_STATE_ACTIVE_ACKNOWLEDGED;
+  }));
 }
 
 // Issues 21 and 24: rt/prr/risk_v2 carries every stage of an evaluation (here the fake's

@@ -146,3 +146,26 @@ TEST(ServiceConfig, BadValuesNameTheField) {
 }
 
 }  // namespace
+
+namespace {
+
+TEST(ServiceConfig, AlertStationsAreCheckedByName) {
+  const ServiceConfig config = parse_service_config(
+      valid_text() + "alert_stations { participant: \"sas_bridge\" sources: \"bridge-sas\" }",
+      "test.pbtxt", kServiceConfigDir);
+  ASSERT_EQ(config.alert_stations.size(), 1u);
+  EXPECT_EQ(config.alert_stations[0].participant, "sas_bridge");
+  EXPECT_EQ(config.alert_stations[0].sources, std::vector<std::string>{"bridge-sas"});
+  EXPECT_EQ(error_of(valid_text() + "alert_stations { participant: \"sas_bridge\" }"),
+            "test.pbtxt: alert_stations[0] (\"sas_bridge\") needs at least one source");
+  EXPECT_EQ(error_of(valid_text() + "alert_stations { sources: \"bridge-sas\" }"),
+            "test.pbtxt: alert_stations[0].participant must not be empty");
+  EXPECT_EQ(error_of(valid_text() + "alert_stations { participant: \"a\" sources: \"*\" }"),
+            "test.pbtxt: alert_stations[0].sources: \"*\" must be a name, or a prefix ending in "
+            "'*'");
+  EXPECT_EQ(error_of(valid_text() + "alert_stations { participant: \"a\" sources: \"x\" } "
+                                    "alert_stations { participant: \"a\" sources: \"y\" }"),
+            "test.pbtxt: alert_stations[1].participant \"a\" is listed twice");
+}
+
+}  // namespace

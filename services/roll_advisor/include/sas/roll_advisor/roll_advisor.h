@@ -19,6 +19,7 @@
 #include <string>
 #include <thread>
 
+#include "sas/roll_advisor/alert_stations.h"
 #include "sas/roll_advisor/attitude_monitor.h"
 #include "sas/roll_advisor/clock.h"
 #include "sas/roll_advisor/conversions.h"
@@ -58,6 +59,10 @@ struct RollAdvisorSettings {
   /// (instance = the input). Every sample is still validated and the latest kept; the report
   /// tells the crew that a sensor or gateway misbehaves. Navigation, spectrum, loading.
   double flood_rate_hz[kInputCount] = {100.0, 1.0, 1.0};
+  /// Who may command the alerts (alert_stations.h); empty: any participant, any source.
+  std::vector<AlertStation> alert_stations;
+  /// DDS Security is on: stations are known by their certificates' common names.
+  bool stations_by_certificate = false;
 };
 
 RollAdvisorSettings settings_from(const ServiceConfig& config);
@@ -84,7 +89,8 @@ class RollAdvisor {
   /// rt/nav/attitude: checked, fed to the detector; each analysis is published on
   /// rt/prr/detection and goes to the alert logic (AttitudeMonitor).
   bool on_attitude(const sas::dds::AttitudeV1& sample);
-  void on_alert_command(const sas::dds::AlertCommandV1& sample);
+  /// An alert command from `sender` (DdsNode: the participant whose writer sent it).
+  void on_alert_command(const sas::dds::AlertCommandV1& sample, const CommandSender& sender = {});
   void on_deadline_missed(Input input);
   /// DDS Security refused a remote participant (failed authentication or permissions; `what`
   /// says which and why): counted and named in health (entry kSecurityHealthTopic), the service

@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "sas/dds_common/security.h"
+#include "sas/roll_advisor/alert_stations.h"
 #include "sas/roll_advisor/input_store.h"
 #include "sas/roll_advisor/inputs.h"
 
@@ -73,6 +74,7 @@ struct ServiceConfig {
   AlertLevelSettings alerts;
   /// Flooding input rates [samples/s]: navigation, spectrum, loading (RollAdvisorSettings).
   double flood_rate_hz[kInputCount] = {100.0, 1.0, 1.0};
+  std::vector<AlertStation> alert_stations;  // empty: commands are not bound to senders
 };
 
 /// Reads and validates `file`. Relative paths in it are taken from the file's directory.
