@@ -1,5 +1,6 @@
 #include "sas/roll_advisor/input_store.h"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 
@@ -50,9 +51,15 @@ std::string stamp_freshness(const char* topic, TimeNs stamp, TimeNs now, double 
 std::string InputStore::check_stamp(Input input, TimeNs stamp, TimeNs now) {
   Counters& counters = counters_[static_cast<int>(input)];
   std::string reason;
-  if (counters.last_stamp_ns != 0 && stamp <= counters.last_stamp_ns) {
+  // The order is kept from the latest accepted stamp, or from the moment that sample came when
+  // it was stamped ahead of the service's clock (within max_future_s): otherwise one sample
+  // stamped 2 s ahead would turn away the valid data of the next 2 s (issue 25).
+  if (counters.last_stamp_ns != 0 && stamp <= counters.order_floor_ns) {
     reason = sas::detail::concat(topic_of(input), ": out of order: stamp_utc_ns ", stamp,
-                                 " is not newer than the latest accepted ", counters.last_stamp_ns);
+                                 " is not newer than the latest accepted ", counters.order_floor_ns,
+                                 counters.order_floor_ns < counters.last_stamp_ns
+                                     ? " (its arrival; it was stamped in the future)"
+                                     : "");
   } else {
     reason = stamp_freshness(topic_of(input), stamp, now, limit_s(input), limits_.max_future_s);
   }
@@ -61,6 +68,7 @@ std::string InputStore::check_stamp(Input input, TimeNs stamp, TimeNs now) {
   } else {
     ++counters.accepted;
     counters.last_stamp_ns = stamp;
+    counters.order_floor_ns = std::min(stamp, now);
   }
   return reason;
 }

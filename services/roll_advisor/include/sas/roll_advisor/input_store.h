@@ -67,7 +67,8 @@ class InputStore {
     std::uint64_t deadline_misses = 0;
     std::string last_rejection;
     TimeNs last_rejection_ns = 0;
-    TimeNs last_stamp_ns = 0;  // 0 = none accepted
+    TimeNs last_stamp_ns = 0;   // 0 = none accepted
+    TimeNs order_floor_ns = 0;  // min(last_stamp_ns, the time it was accepted)
   };
   std::string check_stamp(Input input, TimeNs stamp, TimeNs now);
   double limit_s(Input input) const;
