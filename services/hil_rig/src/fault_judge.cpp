@@ -48,13 +48,17 @@ void FaultJudge::on_health(const roll_advisor::HealthReport& health, double t_s)
   const InputHealth* nav = input_of(health, dds_common::kNavStateTopic);
   const InputHealth* spectrum = input_of(health, dds_common::kWaveSpectrumTopic);
   const InputHealth* attitude = input_of(health, dds_common::kAttitudeTopic);
+  const std::string duplicates_topic =
+      roll_advisor::duplicates_entry_of(dds_common::kNavStateTopic);
+  const InputHealth* nav_duplicates = input_of(health, duplicates_topic.c_str());
   for (std::size_t i = 0; i < outcomes_.size(); ++i) {
     FaultOutcome& outcome = outcomes_[i];
     Baseline& baseline = baselines_[i];
     if (t_s < outcome.fault.start_s) {
       // The counts just before the fault are what it must raise.
-      if (nav != nullptr) baseline = {nav->rejected, nav->deadline_misses, 0};
+      if (nav != nullptr) baseline = {nav->rejected, nav->deadline_misses, 0, 0};
       if (attitude != nullptr) baseline.attitude_rejected = attitude->rejected;
+      if (nav_duplicates != nullptr) baseline.nav_duplicates = nav_duplicates->accepted;
       continue;
     }
     if (t_s > outcome.fault.end_s() + grace_s_ || !outcome.health_evidence.empty()) continue;
@@ -66,8 +70,14 @@ void FaultJudge::on_health(const roll_advisor::HealthReport& health, double t_s)
                                          std::round(spectrum->age_s * 1e3) / 1e3, " s old)");
         }
         break;
-      case FaultKind::kInvalidHeading:
       case FaultKind::kDuplicateMessages:
+        // Repeats are normal on a redundant network: counted, not rejected (issue 25).
+        if (nav_duplicates != nullptr && nav_duplicates->accepted > baseline.nav_duplicates) {
+          evidence = sas::detail::concat(duplicates_topic, " +",
+                                         nav_duplicates->accepted - baseline.nav_duplicates);
+        }
+        break;
+      case FaultKind::kInvalidHeading:
       case FaultKind::kOutOfOrderMessages: {
         const char* wanted =
             outcome.fault.kind == FaultKind::kInvalidHeading ? "heading_deg" : "out of order";
@@ -126,8 +136,9 @@ void FaultJudge::on_alert(const roll_advisor::Alert& alert, double t_s) {
         matches =
             contains(alert.text, dds_common::kWaveSpectrumTopic) && contains(alert.text, "stale");
         break;
+      case FaultKind::kDuplicateMessages:  // no alert: counted in health only
+        break;
       case FaultKind::kInvalidHeading:
-      case FaultKind::kDuplicateMessages:
       case FaultKind::kOutOfOrderMessages:
         matches =
             contains(alert.text, dds_common::kNavStateTopic) && contains(alert.text, "invalid");

@@ -51,14 +51,17 @@ std::string stamp_freshness(const char* topic, TimeNs stamp, TimeNs now, double 
 std::string InputStore::check_stamp(Input input, TimeNs stamp, TimeNs now) {
   Counters& counters = counters_[static_cast<int>(input)];
   std::string reason;
-  // The order is kept from the latest accepted stamp, or from the moment that sample came when
-  // it was stamped ahead of the service's clock (within max_future_s): otherwise one sample
-  // stamped 2 s ahead would turn away the valid data of the next 2 s (issue 25).
+  // The order is kept from the latest accepted stamp, but from no later than a quarter of
+  // max_future_s past the moment it came: otherwise one sample stamped 2 s ahead would turn
+  // away the valid data of the next 2 s (issue 25); now it is at most 0.5 s. Not from its
+  // arrival itself: a simulated clock lags its publisher's stamps (the HIL rig's by up to a
+  // tick, 0.5 s at rate 10), and an older sample would then pass as newer.
   if (counters.last_stamp_ns != 0 && stamp <= counters.order_floor_ns) {
     reason = sas::detail::concat(topic_of(input), ": out of order: stamp_utc_ns ", stamp,
                                  " is not newer than the latest accepted ", counters.order_floor_ns,
                                  counters.order_floor_ns < counters.last_stamp_ns
-                                     ? " (its arrival; it was stamped in the future)"
+                                     ? " (a quarter of the future limit past its arrival; it was "
+                                       "stamped further ahead)"
                                      : "");
   } else {
     reason = stamp_freshness(topic_of(input), stamp, now, limit_s(input), limits_.max_future_s);
@@ -68,24 +71,47 @@ std::string InputStore::check_stamp(Input input, TimeNs stamp, TimeNs now) {
   } else {
     ++counters.accepted;
     counters.last_stamp_ns = stamp;
-    counters.order_floor_ns = std::min(stamp, now);
+    counters.order_floor_ns = std::min(stamp, now + seconds_to_ns(0.25 * limits_.max_future_s));
   }
   return reason;
 }
 
+std::string InputStore::duplicate(Input input, TimeNs stamp, const std::string& source,
+                                  const std::string* latest_source) {
+  Counters& counters = counters_[static_cast<int>(input)];
+  if (latest_source == nullptr || counters.last_stamp_ns == 0 || stamp != counters.last_stamp_ns ||
+      source != *latest_source)
+    return {};
+  ++counters.duplicates;
+  return sas::detail::concat("duplicate: ", topic_of(input), " sample of stamp_utc_ns ", stamp,
+                             " from \"", source, "\" again");
+}
+
 std::string InputStore::offer(const NavState& nav, TimeNs now) {
+  if (std::string repeat =
+          duplicate(Input::kNav, nav.stamp_ns, nav.source, nav_ ? &nav_->source : nullptr);
+      !repeat.empty())
+    return repeat;
   std::string reason = check_stamp(Input::kNav, nav.stamp_ns, now);
   if (reason.empty()) nav_ = nav;
   return reason;
 }
 
 std::string InputStore::offer(const WaveSpectrum& spectrum, TimeNs now) {
+  if (std::string repeat = duplicate(Input::kWaveSpectrum, spectrum.stamp_ns, spectrum.source_name,
+                                     spectrum_ ? &spectrum_->source_name : nullptr);
+      !repeat.empty())
+    return repeat;
   std::string reason = check_stamp(Input::kWaveSpectrum, spectrum.stamp_ns, now);
   if (reason.empty()) spectrum_ = spectrum;
   return reason;
 }
 
 std::string InputStore::offer(const LoadingCondition& loading, TimeNs now) {
+  if (std::string repeat = duplicate(Input::kLoading, loading.stamp_ns, loading.source,
+                                     loading_ ? &loading_->source : nullptr);
+      !repeat.empty())
+    return repeat;
   std::string reason = check_stamp(Input::kLoading, loading.stamp_ns, now);
   if (reason.empty()) loading_ = loading;
   return reason;
@@ -127,6 +153,7 @@ InputHealth InputStore::health(Input input, TimeNs now) const {
   health.last_rejection = counters.last_rejection;
   health.last_rejection_ns = counters.last_rejection_ns;
   health.deadline_misses = counters.deadline_misses;
+  health.duplicates = counters.duplicates;
   bool present = false;
   TimeNs stamp = 0;
   switch (input) {

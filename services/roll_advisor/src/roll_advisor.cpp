@@ -547,6 +547,16 @@ HealthReport RollAdvisor::health_locked(TimeNs now) const {
     }
     report.inputs.push_back(std::move(input));
   }
+  for (int i = 0; i < kInputCount; ++i) {
+    const InputHealth& input = report.inputs[static_cast<std::size_t>(i)];
+    if (input.duplicates == 0) continue;
+    InputHealth repeats;
+    repeats.topic = duplicates_entry_of(input.topic);
+    repeats.state = InputState::kOk;
+    repeats.age_s = kNaN;
+    repeats.accepted = input.duplicates;
+    report.inputs.push_back(std::move(repeats));
+  }
   InputHealth commands = command_health_;
   if (commands.last_valid_stamp_ns != 0)
     commands.age_s = ns_to_seconds(now - commands.last_valid_stamp_ns);

@@ -74,6 +74,28 @@ TEST(FaultJudge, RejectionsCountOnlyAboveTheBaselineWithTheRightReason) {
   EXPECT_NEAR(judge.outcomes()[1].detected_after_s, 0.4, 1e-12);
 }
 
+// Duplicates are counted by the service, not rejected (issue 25): the count's rise is the
+// evidence, an "invalid input" alert is not.
+TEST(FaultJudge, DuplicatesAreReportedByTheirCount) {
+  FaultJudge judge({{FaultKind::kDuplicateMessages, 2.0, 1.0}}, 1.0);
+  const auto with_duplicates = [](unsigned long long count) {
+    HealthReport report = health(0, "");
+    InputHealth repeats;
+    repeats.topic = "rt/nav/state: duplicates";
+    repeats.accepted = count;
+    report.inputs.push_back(repeats);
+    return report;
+  };
+  judge.on_health(with_duplicates(4), 1.5);  // the baseline
+  judge.on_alert(system_alert("rt/nav/state: invalid input rejected"), 2.2);
+  judge.on_health(with_duplicates(4), 2.25);
+  EXPECT_FALSE(judge.outcomes()[0].reported);
+  judge.on_health(with_duplicates(10), 2.5);
+  EXPECT_TRUE(judge.outcomes()[0].reported);
+  EXPECT_EQ(judge.outcomes()[0].health_evidence, "rt/nav/state: duplicates +6");
+  EXPECT_NEAR(judge.outcomes()[0].detected_after_s, 0.5, 1e-12);
+}
+
 TEST(FaultJudge, EvidenceAfterTheGraceDoesNotCount) {
   FaultJudge judge({{FaultKind::kStaleRadar, 1.0, 2.0}}, 0.5);
   judge.on_health(health(0, "", InputState::kOk, InputState::kStale), 3.6);  // after 3 + 0.5

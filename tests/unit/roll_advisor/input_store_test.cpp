@@ -49,25 +49,30 @@ TEST(InputStore, KeepsTheLatestAndRejectsOutOfOrderStaleAndFutureStamps) {
 }
 
 // Issue 25: a sample stamped just inside the future limit must not turn away the valid data
-// that follows it (before: every sample of the next 1.9 s was "out of order").
-TEST(InputStore, ASampleStampedAheadDoesNotBlockTheDataAfterIt) {
+// of the next 2 s (before: every sample of the next 1.9 s was "out of order"); it turns it away
+// for at most a quarter of the limit, 0.5 s.
+TEST(InputStore, ASampleStampedAheadBlocksTheDataAfterItForAQuarterOfTheLimitAtMost) {
   StalenessLimits limits;
   limits.max_future_s = 2.0;
   InputStore store(limits);
   const TimeNs now = kTestEpoch;
   EXPECT_EQ(store.offer(nav_at(now + seconds_to_ns(1.9), 10.0), now), "");
-  const TimeNs later = now + seconds_to_ns(0.1);
+  const TimeNs soon = now + seconds_to_ns(0.3);
+  const std::string blocked = store.offer(nav_at(soon), soon);
+  EXPECT_NE(blocked.find("(a quarter of the future limit past its arrival"), std::string::npos)
+      << blocked;
+  const TimeNs later = now + seconds_to_ns(0.6);
   EXPECT_EQ(store.offer(nav_at(later, 20.0), later), "");
   EXPECT_NEAR(store.nav()->heading_rad, 20.0 * 3.14159265358979 / 180.0, 1e-9);
   // Order holds from there on: a sample older than the one just taken is refused.
   const std::string older = store.offer(nav_at(later - seconds_to_ns(0.05)), later);
   EXPECT_NE(older.find("out of order"), std::string::npos) << older;
-  // The future-stamped sample's arrival is the floor, named as such.
-  InputStore fresh(limits);
-  EXPECT_EQ(fresh.offer(nav_at(now + seconds_to_ns(1.9)), now), "");
-  const std::string before_arrival = fresh.offer(nav_at(now - seconds_to_ns(0.1)), now);
-  EXPECT_NE(before_arrival.find("(its arrival; it was stamped in the future)"), std::string::npos)
-      << before_arrival;
+  // A sample less than a quarter of the limit ahead (a lagging simulated clock) sets the order
+  // at its own stamp: an older one is refused.
+  InputStore lagging(limits);
+  EXPECT_EQ(lagging.offer(nav_at(now + seconds_to_ns(0.5)), now), "");
+  EXPECT_NE(lagging.offer(nav_at(now + seconds_to_ns(0.45)), now).find("out of order"),
+            std::string::npos);
 }
 
 TEST(InputStore, SnapshotNeedsAllThreeFresh) {

@@ -328,6 +328,31 @@ TEST(RollAdvisorLoop, TheRiskNamesTheLoadingItsShipWasBuiltFor) {
   EXPECT_EQ(risk.nav_stamp_ns, clock.now());
 }
 
+// Issue 25 item 8: a repeat of the latest sample (normal on a redundant network) is counted
+// in an entry of its own and raises no "invalid input"; a sample with the latest stamp from
+// another source is still refused.
+TEST(RollAdvisorLoop, DuplicatesAreCountedNotRejected) {
+  Fixture f;
+  f.feed_all(50.0);
+  ASSERT_TRUE(f.advisor.wait_for_completed(1, 5s));
+  f.advisor.publish_health_now();  // starts a clean period
+  f.clock.advance_s(0.5);
+  const sas::dds::NavStateV1 nav = nav_sample(f.now(), 50.0, 12.0);
+  EXPECT_TRUE(f.advisor.on_nav(nav));
+  EXPECT_FALSE(f.advisor.on_nav(nav));
+  EXPECT_FALSE(f.advisor.on_nav(nav));
+  HealthReport health = f.advisor.health();
+  EXPECT_EQ(input(health, "rt/nav/state").rejected, 0U);
+  EXPECT_EQ(input(health, "rt/nav/state: duplicates").accepted, 2U);
+  EXPECT_EQ(health.state, ServiceState::kOk) << health.state_reason;
+  sas::dds::NavStateV1 other = nav;
+  other.source("gyro-2");
+  EXPECT_FALSE(f.advisor.on_nav(other));
+  health = f.advisor.health();
+  EXPECT_EQ(input(health, "rt/nav/state").rejected, 1U);
+  EXPECT_NE(input(health, "rt/nav/state").last_rejection.find("out of order"), std::string::npos);
+}
+
 TEST(RollAdvisorLoop, RejectionsAreCountedAndNamedInHealth) {
   Fixture f;
   f.feed_all(50.0);

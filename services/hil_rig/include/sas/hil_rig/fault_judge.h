@@ -50,6 +50,7 @@ class FaultJudge {
     unsigned long long nav_rejected = 0;
     unsigned long long nav_deadline_misses = 0;
     unsigned long long attitude_rejected = 0;
+    unsigned long long nav_duplicates = 0;
   };
   std::vector<FaultOutcome> outcomes_;
   std::vector<Baseline> baselines_;

@@ -36,8 +36,9 @@ class InputStore {
  public:
   explicit InputStore(StalenessLimits limits) : limits_(limits) {}
 
-  /// Offers a converted sample at time `now`. Returns "" when accepted, else the reason
-  /// (also counted and kept for health).
+  /// Offers a converted sample at time `now`. Returns "" when accepted, else the reason: a
+  /// rejection (counted and kept for health), or "duplicate: ..." for a repeat of the latest
+  /// accepted sample (the same stamp and source), counted as a duplicate only.
   std::string offer(const NavState& nav, TimeNs now);
   std::string offer(const WaveSpectrum& spectrum, TimeNs now);
   std::string offer(const LoadingCondition& loading, TimeNs now);
@@ -68,9 +69,13 @@ class InputStore {
     std::string last_rejection;
     TimeNs last_rejection_ns = 0;
     TimeNs last_stamp_ns = 0;   // 0 = none accepted
-    TimeNs order_floor_ns = 0;  // min(last_stamp_ns, the time it was accepted)
+    TimeNs order_floor_ns = 0;  // min(last_stamp_ns, accepted at + max_future_s / 4)
+    std::uint64_t duplicates = 0;
   };
   std::string check_stamp(Input input, TimeNs stamp, TimeNs now);
+  // "duplicate: ..." (and counted) when `stamp` and `source` are the latest accepted sample's.
+  std::string duplicate(Input input, TimeNs stamp, const std::string& source,
+                        const std::string* latest_source);
   double limit_s(Input input) const;
 
   StalenessLimits limits_;

@@ -196,7 +196,14 @@ struct InputHealth {
   std::string last_rejection;  // "" = none
   TimeNs last_rejection_ns = 0;
   std::uint64_t deadline_misses = 0;
+  /// Repeats of the latest accepted sample (its stamp and source): normal on a redundant
+  /// network, so counted, neither used again nor rejected. Published as an entry of its own,
+  /// duplicates_entry_of(topic), whose `accepted` is this count (ServiceHealthV1 has no field).
+  std::uint64_t duplicates = 0;
 };
+
+/// The health entry that carries an input's duplicate count.
+inline std::string duplicates_entry_of(const std::string& topic) { return topic + ": duplicates"; }
 
 /// The measured motions' parametric-roll detection (libs/monitor), for rt/prr/detection.
 struct MotionDetection {
