@@ -2,6 +2,8 @@
 
 #include <algorithm>
 
+#include "sas/core/cpu_clones.h"
+
 namespace sas::hull {
 
 ChunkedSection::ChunkedSection(const Section& section, int run_length) : section_(section) {
@@ -41,7 +43,8 @@ ChunkedSection::ChunkedSection(const Section& section, int run_length) : section
   }
 }
 
-SubmergedArea ChunkedSection::clip(const SectionWaterline& waterline) const noexcept {
+SAS_CPU_CLONES SubmergedArea
+ChunkedSection::clip(const SectionWaterline& waterline) const noexcept {
   const double ny = waterline.normal_y, nz = waterline.normal_z, c = waterline.offset;
   const double ty = nz, tz = -ny;
   GreenSums wet;  // over the wet edges and edge parts

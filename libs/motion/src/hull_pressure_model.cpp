@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "sas/core/check.h"
+#include "sas/core/cpu_clones.h"
 #include "sas/core/vector_math.h"
 #include "sas/hull/section_clip.h"
 #include "sas/motion/simplified_section.h"
@@ -155,9 +156,9 @@ Vector6d HullPressureModel::evaluate(const Vector6d& eta,
   return evaluate(eta, rotors, {});
 }
 
-Vector6d HullPressureModel::evaluate(const Vector6d& eta,
-                                     std::span<const std::complex<double>> rotors,
-                                     std::span<double> station_immersion) const noexcept {
+SAS_CPU_CLONES Vector6d
+HullPressureModel::evaluate(const Vector6d& eta, std::span<const std::complex<double>> rotors,
+                            std::span<double> station_immersion) const noexcept {
   const Eigen::Matrix3d r = attitude_matrix(eta);
   const bool nonlinear = options_.froude_krylov == FroudeKrylovModel::kNonlinear;
   const std::size_t n_waves = waves_.size();
