@@ -277,6 +277,19 @@ inline sas::dds::NavStateV1 nav_sample(TimeNs stamp, double heading_deg, double 
   return sample;
 }
 
+/// An acknowledgement of alert (id, instance) from the claimed `source`.
+inline sas::dds::AlertCommandV1 acknowledge_sample(TimeNs stamp, std::uint32_t id,
+                                                   std::uint32_t instance,
+                                                   const std::string& source) {
+  sas::dds::AlertCommandV1 command;
+  command.stamp_utc_ns(static_cast<unsigned long long>(stamp));
+  command.command(sas::dds::ALERT_COMMAND_ACKNOWLEDGE);
+  command.id(id);
+  command.instance(instance);
+  command.source(source);
+  return command;
+}
+
 inline sas::dds::WaveSpectrumV1 spectrum_sample(TimeNs stamp, double hs_m, double tp_s = 12.0) {
   sas::dds::WaveSpectrumV1 sample;
   sample.stamp_utc_ns(static_cast<unsigned long long>(stamp));

@@ -48,16 +48,6 @@ std::string security_block() {
          s.governance.string() + "\" permissions: \"" + s.permissions.string() + "\" }";
 }
 
-sas::dds::AlertCommandV1 acknowledgement(const std::string& source) {
-  sas::dds::AlertCommandV1 command;
-  command.stamp_utc_ns(static_cast<unsigned long long>(SystemClock().now()));
-  command.command(sas::dds::ALERT_COMMAND_ACKNOWLEDGE);
-  command.id(kStaleInputAlert);
-  command.instance(1);
-  command.source(source);
-  return command;
-}
-
 TEST(SecureServiceProcess, TheBridgeWorkstationMayAcknowledgeAndAGatewayMayNot) {
   const fs::path dir = fs::temp_directory_path() / ("secure_service_" + std::to_string(getpid()));
   fs::remove_all(dir);
@@ -120,7 +110,8 @@ TEST(SecureServiceProcess, TheBridgeWorkstationMayAcknowledgeAndAGatewayMayNot) 
   ASSERT_TRUE(eventually([&] { return st::publications_matched(commands) > 0; }, 20s));
 
   // A source the station may not claim is refused, and health says why.
-  sas::dds::AlertCommandV1 foreign = acknowledgement("cam-1");
+  sas::dds::AlertCommandV1 foreign = sas::roll_advisor::test::acknowledge_sample(
+      SystemClock().now(), kStaleInputAlert, 1, "cam-1");
   commands->write(&foreign);
   std::vector<sas::dds::ServiceHealthV1> reports;
   EXPECT_TRUE(eventually(
@@ -136,7 +127,8 @@ TEST(SecureServiceProcess, TheBridgeWorkstationMayAcknowledgeAndAGatewayMayNot) 
       },
       20s));
   // Its own source is taken.
-  sas::dds::AlertCommandV1 own = acknowledgement("bridge-web");
+  sas::dds::AlertCommandV1 own = sas::roll_advisor::test::acknowledge_sample(
+      SystemClock().now(), kStaleInputAlert, 1, "bridge-web");
   commands->write(&own);
   EXPECT_TRUE(alert_in(sas::dds::ALERT_STATE_ACTIVE_ACKNOWLEDGED)) << [&] {
     st::take_all<sas::dds::ServiceHealthV1>(health, reports);

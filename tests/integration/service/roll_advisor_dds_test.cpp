@@ -116,16 +116,6 @@ TEST(RollAdvisorDds, InputsGiveRiskPolarAlertAndHealthAndCommandsReachTheAlertLo
   EXPECT_EQ(find_input(health, "rt/bam/alert_commands")->accepted(), 1U);
 }
 
-sas::dds::AlertCommandV1 acknowledgement(std::uint32_t id, const std::string& source) {
-  sas::dds::AlertCommandV1 command;
-  command.stamp_utc_ns(static_cast<unsigned long long>(now()));
-  command.command(sas::dds::ALERT_COMMAND_ACKNOWLEDGE);
-  command.id(id);
-  command.instance(1);
-  command.source(source);
-  return command;
-}
-
 // Issue 25 item 1: with alert stations configured, a command counts only from a station's
 // participant and with a source of its own; the refusals are named in health.
 TEST(RollAdvisorDds, AlertCommandsAreBoundToTheParticipantThatSentThem) {
@@ -149,14 +139,14 @@ TEST(RollAdvisorDds, AlertCommandsAreBoundToTheParticipantThatSentThem) {
     });
   };
   // The neighbour claims the bridge's source; the bridge claims another station's.
-  neighbour.send(acknowledgement(3100, "bridge-ws1"));
+  neighbour.send(test::acknowledge_sample(now(), 3100, 1, "bridge-ws1"));
   EXPECT_TRUE(rejection_says("participant \"test_peer\" refused: not an alert station"));
-  bridge.send(acknowledgement(3100, "bridge-ws2"));
+  bridge.send(test::acknowledge_sample(now(), 3100, 1, "bridge-ws2"));
   EXPECT_TRUE(rejection_says("may not claim source \"bridge-ws2\""));
   std::this_thread::sleep_for(300ms);
   bridge.poll();
   EXPECT_EQ(bridge.alerts.back().state(), sas::dds::ALERT_STATE_ACTIVE_UNACKNOWLEDGED);
-  bridge.send(acknowledgement(3100, "bridge-ws1"));
+  bridge.send(test::acknowledge_sample(now(), 3100, 1, "bridge-ws1"));
   EXPECT_TRUE(eventually([&] {
     bridge.poll();
     return bridge.alerts.back().state() == sas::dds::ALERT_STATE_ACTIVE_ACKNOWLEDGED;
