@@ -44,9 +44,11 @@ Locator_t loopback_locator() {
   return locator;
 }
 
-ParticipantPtr create_or_throw(std::uint32_t domain_id, const dds::DomainParticipantQos& qos) {
+ParticipantPtr create_or_throw(std::uint32_t domain_id, const dds::DomainParticipantQos& qos,
+                               dds::DomainParticipantListener* listener) {
   dds::DomainParticipant* participant =
-      dds::DomainParticipantFactory::get_instance()->create_participant(domain_id, qos);
+      dds::DomainParticipantFactory::get_instance()->create_participant(domain_id, qos, listener,
+                                                                        dds::StatusMask::none());
   if (participant == nullptr) {
     throw std::runtime_error("DDS: could not create participant \"" +
                              std::string(qos.name().c_str()) + "\" in domain " +
@@ -68,7 +70,8 @@ ParticipantPtr make_participant(std::uint32_t domain_id, Transport transport,
 
 ParticipantPtr make_participant(std::uint32_t domain_id, Transport transport,
                                 const std::string& name,
-                                const std::optional<SecurityOptions>& security) {
+                                const std::optional<SecurityOptions>& security,
+                                dds::DomainParticipantListener* listener) {
   SAS_THROW_UNLESS(domain_id <= kMaxDomainId, "DDS: domain id must be 0..", kMaxDomainId, ", got ",
                    domain_id);
   // Built from scratch, never from the factory default: a loaded XML profile must not leak in.
@@ -92,7 +95,7 @@ ParticipantPtr make_participant(std::uint32_t domain_id, Transport transport,
     qos.wire_protocol().default_unicast_locator_list.push_back(locator);
   }
   if (security) apply_security(*security, qos);
-  return create_or_throw(domain_id, qos);
+  return create_or_throw(domain_id, qos, listener);
 }
 
 void load_xml_profiles(const std::string& file, const std::string& participant_profile) {
@@ -114,7 +117,8 @@ ParticipantPtr make_participant_from_profile(std::uint32_t domain_id,
 
 ParticipantPtr make_participant_from_profile(std::uint32_t domain_id,
                                              const std::string& participant_profile,
-                                             const std::optional<SecurityOptions>& security) {
+                                             const std::optional<SecurityOptions>& security,
+                                             dds::DomainParticipantListener* listener) {
   SAS_THROW_UNLESS(domain_id <= kMaxDomainId, "DDS: domain id must be 0..", kMaxDomainId, ", got ",
                    domain_id);
   auto* factory = dds::DomainParticipantFactory::get_instance();
@@ -125,7 +129,7 @@ ParticipantPtr make_participant_from_profile(std::uint32_t domain_id,
                              "\" is not loaded");
   }
   if (security) apply_security(*security, qos);
-  ParticipantPtr participant = create_or_throw(domain_id, qos);
+  ParticipantPtr participant = create_or_throw(domain_id, qos, listener);
   // The profile applied when the participant carries its name.
   if (participant->get_qos().name() != qos.name()) {
     throw std::runtime_error("DDS: participant profile \"" + participant_profile +

@@ -45,6 +45,12 @@ namespace {
 
 // DataWriter::write is thread-safe: the service threads publish without a lock of their own.
 
+void warn_incompatible_qos(fdds::DataReader& reader,
+                           const fdds::RequestedIncompatibleQosStatus& status) {
+  spdlog::warn("DDS: incompatible QoS offered on {} (policy id {})",
+               reader.get_topicdescription()->get_name(), status.last_policy_id);
+}
+
 // Takes every sample and hands the valid ones on; reports deadline misses.
 template <typename Sample>
 class ForwardingListener final : public fdds::DataReaderListener {
@@ -65,8 +71,7 @@ class ForwardingListener final : public fdds::DataReaderListener {
   }
   void on_requested_incompatible_qos(fdds::DataReader* reader,
                                      const fdds::RequestedIncompatibleQosStatus& status) override {
-    spdlog::warn("DDS: incompatible QoS offered on {} (policy id {})",
-                 reader->get_topicdescription()->get_name(), status.last_policy_id);
+    warn_incompatible_qos(*reader, status);
   }
 
  private:
@@ -88,6 +93,10 @@ class CommandListener final : public fdds::DataReaderListener {
       if (info.valid_data)
         on_command_(sample_, directory_.sender_of(info.sample_identity.writer_guid().guidPrefix));
     }
+  }
+  void on_requested_incompatible_qos(fdds::DataReader* reader,
+                                     const fdds::RequestedIncompatibleQosStatus& status) override {
+    warn_incompatible_qos(*reader, status);
   }
 
  private:
@@ -213,15 +222,16 @@ fdds::DataReader* make_reader(fdds::Subscriber& subscriber, fdds::Topic* topic,
 }  // namespace
 
 DdsNode::DdsNode(const DdsNodeOptions& options) : impl_(std::make_unique<Impl>()) {
+  // The listener from creation on: it hears of every participant discovered (the senders of
+  // alert commands) and of the ones DDS Security refused; no status of the mask is needed.
   participant_ = options.participant_profile.empty()
                      ? dds_common::make_participant(options.domain_id, options.transport,
-                                                    options.participant_name, options.security)
+                                                    options.participant_name, options.security,
+                                                    &impl_->security_listener)
                      : dds_common::make_participant_from_profile(
-                           options.domain_id, options.participant_profile, options.security);
+                           options.domain_id, options.participant_profile, options.security,
+                           &impl_->security_listener);
   fdds::DomainParticipant& participant = *participant_;
-  // Discovered peers (the senders of alert commands) and refused ones (only DDS Security calls
-  // that); no status of the mask is needed.
-  participant.set_listener(&impl_->security_listener, fdds::StatusMask::none());
   if (options.security) {
     impl_->security_events = dds_common::subscribe_security_events([this](const std::string& text) {
       impl_->security_listener.refused("DDS Security: " + text);

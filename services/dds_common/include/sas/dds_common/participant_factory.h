@@ -4,6 +4,7 @@
 #pragma once
 
 #include <fastdds/dds/domain/DomainParticipant.hpp>
+#include <fastdds/dds/domain/DomainParticipantListener.hpp>
 
 #include <cstdint>
 #include <memory>
@@ -39,10 +40,12 @@ ParticipantPtr make_participant(std::uint32_t domain_id, Transport transport,
                                 const std::string& name);
 /// As above, with DDS Security (sas/dds_common/security.h) when `security` is set. Throws
 /// sas::InputError naming a missing credential file, std::runtime_error when Fast DDS refuses
-/// the credentials (its log says why).
-ParticipantPtr make_participant(std::uint32_t domain_id, Transport transport,
-                                const std::string& name,
-                                const std::optional<SecurityOptions>& security);
+/// the credentials (its log says why). `listener` (status mask none, it must outlive the
+/// participant) is set at creation, so that it hears of every participant discovered.
+ParticipantPtr make_participant(
+    std::uint32_t domain_id, Transport transport, const std::string& name,
+    const std::optional<SecurityOptions>& security,
+    eprosima::fastdds::dds::DomainParticipantListener* listener = nullptr);
 
 /// Loads a Fast DDS XML profile file and checks that it applied: the file parses and defines the
 /// participant profile `participant_profile`. Must run before any default QoS is asked for
@@ -53,9 +56,11 @@ void load_xml_profiles(const std::string& file, const std::string& participant_p
 /// `domain_id`. Checks that the participant got the profile's name. Throws std::runtime_error.
 ParticipantPtr make_participant_from_profile(std::uint32_t domain_id,
                                              const std::string& participant_profile);
-/// As above, with DDS Security added to the profile's QoS when `security` is set.
-ParticipantPtr make_participant_from_profile(std::uint32_t domain_id,
-                                             const std::string& participant_profile,
-                                             const std::optional<SecurityOptions>& security);
+/// As above, with DDS Security added to the profile's QoS when `security` is set, and
+/// `listener` as make_participant's.
+ParticipantPtr make_participant_from_profile(
+    std::uint32_t domain_id, const std::string& participant_profile,
+    const std::optional<SecurityOptions>& security,
+    eprosima::fastdds::dds::DomainParticipantListener* listener = nullptr);
 
 }  // namespace sas::dds_common
