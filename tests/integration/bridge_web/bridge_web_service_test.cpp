@@ -4,11 +4,7 @@
 // updates, a page's Acknowledge comes out on DDS as the bridge workstation's AlertCommandV1, and
 // a caution's acknowledgement is refused without anything written.
 #include <google/protobuf/struct.pb.h>
-#include <google/protobuf/util/json_util.h>
 #include <gtest/gtest.h>
-#include <boost/asio/ip/tcp.hpp>
-#include <boost/beast/core.hpp>
-#include <boost/beast/websocket.hpp>
 #include <fastdds/dds/domain/DomainParticipant.hpp>
 #include <fastdds/dds/publisher/DataWriter.hpp>
 #include <fastdds/dds/publisher/Publisher.hpp>
@@ -23,6 +19,7 @@
 
 #include "alertPubSubTypes.h"
 #include "alert_commandPubSubTypes.h"
+#include "browser_socket.h"
 #include "roll_riskPubSubTypes.h"
 #include "sas/bridge_web/bridge_web_service.h"
 #include "sas/core/units.h"
@@ -34,10 +31,6 @@
 namespace sas::bridge_web {
 namespace {
 
-namespace beast = boost::beast;
-namespace websocket = beast::websocket;
-namespace net = boost::asio;
-using tcp = net::ip::tcp;
 namespace fdds = eprosima::fastdds::dds;
 namespace dc = sas::dds_common;
 namespace ra = sas::roll_advisor;
@@ -100,41 +93,7 @@ class ServiceSide {
   fdds::DataReader* commands_ = nullptr;
 };
 
-// A browser's socket: the next text of a kind within a time limit (the socket closes at the
-// limit), so that a lost message fails the test instead of hanging it.
-class Browser {
- public:
-  explicit Browser(std::uint16_t port) {
-    beast::get_lowest_layer(ws_).connect(tcp::endpoint(net::ip::make_address("127.0.0.1"), port));
-    ws_.handshake("127.0.0.1", "/ws");
-  }
-  void send(const std::string& text) { ws_.write(net::buffer(text)); }
-  pb::Struct next(const std::string& kind, std::chrono::milliseconds limit = 10s) {
-    beast::get_lowest_layer(ws_).expires_after(limit);
-    for (;;) {
-      beast::flat_buffer buffer;
-      beast::error_code error;
-      ws_.async_read(buffer, [&](beast::error_code e, std::size_t) { error = e; });
-      io_.restart();
-      io_.run();
-      if (error) {
-        ADD_FAILURE() << "no " << kind << " message within the limit: " << error.message();
-        return {};
-      }
-      pb::Struct message;
-      EXPECT_TRUE(
-          pb::util::JsonStringToMessage(beast::buffers_to_string(buffer.data()), &message).ok());
-      if (message.fields().at("kind").string_value() == kind) {
-        beast::get_lowest_layer(ws_).expires_never();
-        return message;
-      }
-    }
-  }
-
- private:
-  net::io_context io_;
-  websocket::stream<beast::tcp_stream> ws_{io_};
-};
+using Browser = sas::test::BrowserSocket;
 
 template <typename Predicate>
 bool eventually(Predicate predicate, std::chrono::milliseconds limit = 10s) {
@@ -172,24 +131,24 @@ TEST(BridgeWebService, ServiceOutputsReachTheBrowserAndItsAcknowledgeReachesTheS
   EXPECT_EQ(service.url(), "http://127.0.0.1:" + std::to_string(service.port()) + "/");
 
   Browser browser(service.port());
-  EXPECT_EQ(browser.next("snapshot").fields().at("seq").number_value(), 0.0);
+  EXPECT_EQ(browser.expect("snapshot").fields().at("seq").number_value(), 0.0);
   ra::RollRisk risk;
   risk.stamp_ns = ra::SystemClock().now();
   risk.evaluation_id = 1;
   risk.condition.heading_rad = sas::deg_to_rad(90.0);
   risk.p95_max_roll_rad = sas::deg_to_rad(31.0);
   side.publish(risk);
-  const pb::Struct update = browser.next("risk");
+  const pb::Struct update = browser.expect("risk");
   EXPECT_EQ(update.fields().at("seq").number_value(), 1.0);
   EXPECT_NEAR(update.fields().at("risk").struct_value().fields().at("heading_deg").number_value(),
               90.0, 1e-9);
 
   side.publish(alert(3001, ra::AlertPriority::kAlarm, 1));
   EXPECT_EQ(
-      browser.next("alert").fields().at("alert").struct_value().fields().at("key").string_value(),
+      browser.expect("alert").fields().at("alert").struct_value().fields().at("key").string_value(),
       "3001.1");
   browser.send(R"({"command":"acknowledge","id":3001,"instance":1})");
-  const pb::Struct result = browser.next("command_result");
+  const pb::Struct result = browser.expect("command_result");
   EXPECT_TRUE(result.fields().at("ok").bool_value());
   std::vector<sas::dds::AlertCommandV1> commands;
   ASSERT_TRUE(eventually([&] {
@@ -204,9 +163,9 @@ TEST(BridgeWebService, ServiceOutputsReachTheBrowserAndItsAcknowledgeReachesTheS
 
   // A caution: refused by name, nothing on DDS.
   side.publish(alert(9100, ra::AlertPriority::kCaution, 1));
-  browser.next("alert");
+  browser.expect("alert");
   browser.send(R"({"command":"acknowledge","id":9100,"instance":1})");
-  const pb::Struct refused = browser.next("command_result");
+  const pb::Struct refused = browser.expect("command_result");
   EXPECT_FALSE(refused.fields().at("ok").bool_value());
   EXPECT_EQ(refused.fields().at("text").string_value(),
             "alert 9100.1 is a CAUTION: cautions cannot be acknowledged (IEC 62923, BAM)");
@@ -215,9 +174,9 @@ TEST(BridgeWebService, ServiceOutputsReachTheBrowserAndItsAcknowledgeReachesTheS
 
   // The heartbeat says the data is fresh; a second browser gets the picture so far.
   service.publish_status();
-  EXPECT_FALSE(browser.next("status").fields().at("data_stale").bool_value());
+  EXPECT_FALSE(browser.expect("status").fields().at("data_stale").bool_value());
   Browser late(service.port());
-  const pb::Struct snapshot = late.next("snapshot");
+  const pb::Struct snapshot = late.expect("snapshot");
   EXPECT_EQ(snapshot.fields().at("seq").number_value(), 3.0);
   EXPECT_EQ(snapshot.fields().at("alerts").list_value().values_size(), 2);
   EXPECT_EQ(service.updates(), 3U);

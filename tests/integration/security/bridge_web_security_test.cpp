@@ -3,11 +3,7 @@
 // browser's socket and the page's Acknowledge reaches the service as an AlertCommandV1; without
 // credentials the same display hears nothing of the secured domain.
 #include <google/protobuf/struct.pb.h>
-#include <google/protobuf/util/json_util.h>
 #include <gtest/gtest.h>
-#include <boost/asio/ip/tcp.hpp>
-#include <boost/beast/core.hpp>
-#include <boost/beast/websocket.hpp>
 
 #include <chrono>
 #include <string>
@@ -16,6 +12,7 @@
 
 #include "alertPubSubTypes.h"
 #include "alert_commandPubSubTypes.h"
+#include "browser_socket.h"
 #include "sas/bridge_web/bridge_web_service.h"
 #include "sas/dds_common/domain_id_lock.h"
 #include "sas/dds_common/topics.h"
@@ -25,47 +22,12 @@
 namespace sas::security_test {
 namespace {
 
-namespace beast = boost::beast;
-namespace websocket = beast::websocket;
-namespace net = boost::asio;
-using tcp = net::ip::tcp;
 namespace bw = sas::bridge_web;
 namespace ra = sas::roll_advisor;
 namespace pb = google::protobuf;
 using namespace std::chrono_literals;
 
-// A browser's socket, with a read time limit so that "nothing arrives" is a finding, not a hang.
-class Browser {
- public:
-  explicit Browser(std::uint16_t port) {
-    beast::get_lowest_layer(ws_).connect(tcp::endpoint(net::ip::make_address("127.0.0.1"), port));
-    ws_.handshake("127.0.0.1", "/ws");
-  }
-  void send(const std::string& text) { ws_.write(net::buffer(text)); }
-  // The next message of `kind` within `limit`, or none (the socket closes at the limit).
-  std::optional<pb::Struct> next(const std::string& kind, std::chrono::milliseconds limit) {
-    beast::get_lowest_layer(ws_).expires_after(limit);
-    for (;;) {
-      beast::flat_buffer buffer;
-      beast::error_code error;
-      ws_.async_read(buffer, [&](beast::error_code e, std::size_t) { error = e; });
-      io_.restart();
-      io_.run();
-      if (error) return std::nullopt;
-      pb::Struct message;
-      if (!pb::util::JsonStringToMessage(beast::buffers_to_string(buffer.data()), &message).ok())
-        continue;
-      if (message.fields().at("kind").string_value() == kind) {
-        beast::get_lowest_layer(ws_).expires_never();
-        return message;
-      }
-    }
-  }
-
- private:
-  net::io_context io_;
-  websocket::stream<beast::tcp_stream> ws_{io_};
-};
+using Browser = sas::test::BrowserSocket;
 
 bw::BridgeWebOptions bridge_options(std::uint32_t domain,
                                     const std::optional<dc::SecurityOptions>& security) {
